@@ -18,3 +18,9 @@ if(physics_bench_sources)
   target_compile_definitions(pasim_physics_bench PRIVATE PASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME bench.physics_smoke COMMAND pasim_physics_bench --benchmark_min_time=0.001)
 endif()
+
+# Environment models: environment_<name>_bench.cpp with the plugin's own source.
+add_executable(pasim_environment_bench environment_waves_bench.cpp ${PROJECT_SOURCE_DIR}/plugins/environment/waves/waves.cpp)
+target_link_libraries(pasim_environment_bench PRIVATE pasim_host benchmark::benchmark_main pasim_warnings)
+target_include_directories(pasim_environment_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+add_test(NAME bench.environment_smoke COMMAND pasim_environment_bench --benchmark_min_time=0.001)

@@ -402,7 +402,9 @@ Wrench DisplacementHull::evaluate(const ForceInput& in, std::span<double> out) c
     offsets[i] = s.position_ned.z() + w.surface_elevation;
     if (i == ns / 2) {
       rho = w.water_density;
-      current = w.current_ned;
+      // The water's velocity at the midship keel: current plus the waves' orbital
+      // velocity (under a crest of a head sea the water moves aft, so the hull meets it faster).
+      current = w.current_ned + w.surface_velocity_ned;
     }
   }
   double check = n.sum() + rho + current.sum() + s.velocity_body.sum() + s.rates_body.sum();

@@ -396,3 +396,95 @@ TEST(DisplacementHull, EvaluationCost) {
     EXPECT_TRUE(std::isfinite(sink));
   }
 }
+
+namespace {
+// A deep-water Airy wave from the north (travelling south, towards -x): eta = a cos chi,
+// chi = -k x - omega t, orbital velocity a omega e^(-k z) (cos chi along the travel, sin chi
+// up) (Newman, Marine Hydrodynamics, 1977, 6.3), as plugins/environment/waves gives it.
+class HeadSea final : public EnvironmentField {
+ public:
+  HeadSea(double amplitude, double length) : a_(amplitude), k_(2.0 * std::numbers::pi / length), omega_(std::sqrt(g * k_)) {}
+  EnvironmentSample at(const Vec3& p, double t) const override {
+    const double chi = -k_ * p.x() - omega_ * t, decay = std::exp(-k_ * std::max(0.0, p.z()));
+    EnvironmentSample s;
+    s.surface_elevation = a_ * std::cos(chi);
+    s.surface_velocity_ned = Vec3(-a_ * omega_ * decay * std::cos(chi), 0.0, -a_ * omega_ * decay * std::sin(chi));
+    return s;
+  }
+  double elevation(double x, double t) const { return a_ * std::cos(-k_ * x - omega_ * t); }
+  double crest_time(double x) const { return -k_ * x / omega_; }  // the crest is at x then
+  double period() const { return 2.0 * std::numbers::pi / omega_; }
+  double orbital_speed(double z) const { return a_ * omega_ * std::exp(-k_ * z); }
+
+ private:
+  double a_, k_, omega_;
+};
+
+Result evaluate_at(const DisplacementHull& hull, const RigidBodyState& s, const EnvironmentField& env, double t) {
+  MassProperties mass;
+  Result r;
+  const ForceInput in{t, s, mass, AdjustmentValues{}, env, {}};
+  r.w = hull.evaluate(in, r.out);
+  return r;
+}
+}  // namespace
+
+TEST(DisplacementHull, PassingWaveCutsEachStationAtItsLocalElevation) {
+  // Wall-sided box 3 m long, 21 stations, draft 0.15 m, in a 6 m wave of 5 cm amplitude
+  // (neither crest nor trough reaches the deck or keel): V = trapezoid over the stations
+  // of 2 b (T + eta(x_i)), exactly, at any time (the x sign of the phase matters).
+  DisplacementHull box(prism(3.0, 0.2, 0.15, -0.2, 0.0, 21));
+  const HeadSea sea(0.05, 6.0);
+  for (const double t : {0.0, 0.3, 0.77, 1.4}) {
+    const Result r = evaluate_at(box, at(0.0), sea, t);
+    double v = 0.0;
+    for (int i = 0; i + 1 < 21; ++i) {
+      const double x0 = -1.5 + 0.15 * i, x1 = x0 + 0.15;
+      v += 0.5 * 0.15 * 0.4 * (0.3 + sea.elevation(x0, t) + sea.elevation(x1, t));
+    }
+    EXPECT_NEAR(r.out[0], v, 1e-12) << t;
+  }
+  // Over one period the buoyancy (upward: -Fz, level hull) peaks when the crest is at the
+  // middle of the symmetric box and is least with the trough there; above calm water
+  // under the crest, below it in the trough. A crest at the bow (trough at the stern)
+  // pitches the bow up (My > 0), at the stern down.
+  const double calm = -evaluate(box, at(0.0)).w.force.z();
+  double best = -1e9, worst = 1e9, t_best = 0.0, t_worst = 0.0;
+  const double period = sea.period();
+  for (int i = 0; i < 400; ++i) {
+    const double t = period * i / 400.0;
+    const double up = -evaluate_at(box, at(0.0), sea, t).w.force.z();
+    if (up > best) {
+      best = up;
+      t_best = t;
+    }
+    if (up < worst) {
+      worst = up;
+      t_worst = t;
+    }
+  }
+  EXPECT_NEAR(std::remainder(t_best - sea.crest_time(0.0), period), 0.0, period / 400.0 + 1e-12);
+  EXPECT_NEAR(std::remainder(t_worst - sea.crest_time(0.0) - 0.5 * period, period), 0.0, period / 400.0 + 1e-12);
+  EXPECT_GT(best, calm);
+  EXPECT_LT(worst, calm);
+  EXPECT_GT(evaluate_at(box, at(0.0), sea, sea.crest_time(1.5)).w.moment.y(), 0.0);
+  EXPECT_LT(evaluate_at(box, at(0.0), sea, sea.crest_time(-1.5)).w.moment.y(), 0.0);
+}
+
+TEST(DisplacementHull, ResistanceIsThatAtTheSpeedThroughTheOrbitingWater) {
+  // Moth hull at 2 m/s into a head sea: under a crest at the middle station (x = -1.6765,
+  // keel 0.1566 m down) the water moves aft at a omega e^(-k z), so the hull meets it at
+  // 2 + that; in the trough at 2 - that.
+  DisplacementHull hull(moth());
+  const HeadSea sea(0.04, 8.0);
+  RigidBodyState s = at(0.0);
+  s.velocity_body = Vec3(2.0, 0.0, 0.0);
+  const double u = sea.orbital_speed(0.1566);
+  bool clamped = false;
+  const double t_crest = sea.crest_time(-1.6765);
+  const Result crest = evaluate_at(hull, s, sea, t_crest);
+  EXPECT_NEAR(crest.out[2], hull.resistance(crest.out[1], 2.0 + u, clamped), 1e-9);
+  const Result trough = evaluate_at(hull, s, sea, t_crest + 0.5 * sea.period());
+  EXPECT_NEAR(trough.out[2], hull.resistance(trough.out[1], 2.0 - u, clamped), 1e-9);
+  EXPECT_GT(crest.out[1], trough.out[1]);  // and more displacement under the crest
+}

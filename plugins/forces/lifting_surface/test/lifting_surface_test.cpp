@@ -564,3 +564,69 @@ TEST(LiftingSurface, RudderAngleTurnsTheBowToPortWhenTheLeadingEdgeGoesToStarboa
   EXPECT_GT(w.force.y(), 10.0);
   EXPECT_LT(w.moment.z(), 0.0);
 }
+
+namespace {
+// A deep-water Airy wave from the north (travelling south, towards -x): eta = a cos chi,
+// chi = -k x - omega t + phase, orbital velocity a omega e^(-k z) (cos chi along the travel,
+// sin chi up) (Newman, Marine Hydrodynamics, 1977, 6.3), as plugins/environment/waves gives it.
+class HeadSea final : public EnvironmentField {
+ public:
+  HeadSea(double amplitude, double length, double phase)
+      : a_(amplitude), k_(2.0 * std::numbers::pi / length), omega_(std::sqrt(standard_gravity * k_)), phase_(phase) {}
+  EnvironmentSample at(const Vec3& p, double t) const override {
+    const double chi = -k_ * p.x() - omega_ * t + phase_, decay = std::exp(-k_ * std::max(0.0, p.z()));
+    EnvironmentSample s;
+    s.surface_elevation = a_ * std::cos(chi);
+    s.surface_velocity_ned = Vec3(-a_ * omega_ * decay * std::cos(chi), 0.0, -a_ * omega_ * decay * std::sin(chi));
+    return s;
+  }
+  double orbital_speed(double z) const { return a_ * omega_ * std::exp(-k_ * z); }
+
+ private:
+  double a_, k_, omega_, phase_;
+};
+
+Wrench run_in(FoilRun& run, plugins::LiftingSurface& m, const EnvironmentField& env) {
+  m.bind(run.f.binder());
+  const ForceInput in{0.0, run.f.state, run.f.mass, AdjustmentValues{run.f.adjustment_values}, env, {}};
+  return m.evaluate(in, run.out);
+}
+}  // namespace
+
+TEST(LiftingSurface, OrbitalVelocityOfAPassingWaveTurnsTheInflow) {
+  // The main foil 1 m down at 5 m/s, a 6 m head sea of 5 cm amplitude. At the origin
+  // with chi = 90 deg the surface is rising: the water moves up at a omega e^(-k z) and
+  // the angle of attack is atan(w / U) (inflow from below the chord: positive), more lift;
+  // with chi = -90 deg it moves down, less lift. Under the crest (chi = 0) the water moves
+  // aft, against the boat: the inflow is U + a omega e^(-k z), more lift at zero angle.
+  auto foil = main_foil();
+  FoilRun run;
+  run.f.adjustment_values[0] = 3.0 * deg;
+  const double calm_lift = -run(foil).force.z();
+  EXPECT_NEAR(run.out[0], 0.0, 1e-15);
+  const double w = HeadSea(0.05, 6.0, 0.0).orbital_speed(1.0);
+  FoilRun rising_run, falling_run, crest_run;
+  for (FoilRun* r : {&rising_run, &falling_run, &crest_run}) r->f.adjustment_values[0] = 3.0 * deg;
+  const double rising = -run_in(rising_run, foil, HeadSea(0.05, 6.0, 0.5 * std::numbers::pi)).force.z();
+  EXPECT_NEAR(rising_run.out[0], std::atan2(w, 5.0), 1e-12);
+  const double falling = -run_in(falling_run, foil, HeadSea(0.05, 6.0, -0.5 * std::numbers::pi)).force.z();
+  EXPECT_NEAR(falling_run.out[0], -std::atan2(w, 5.0), 1e-12);
+  EXPECT_GT(rising, calm_lift);
+  EXPECT_LT(falling, calm_lift);
+  const double crest = -run_in(crest_run, foil, HeadSea(0.05, 6.0, 0.0)).force.z();
+  EXPECT_NEAR(crest_run.out[0], 0.0, 1e-12);
+  EXPECT_NEAR(crest / calm_lift, std::pow((5.0 + w) / 5.0, 2), 1e-9);
+}
+
+TEST(LiftingSurface, StrutDepthIsMeasuredFromTheLocalSurface) {
+  // The daggerboard with 0.6 m below still water: under a 10 cm crest 0.7 m is wet, in
+  // the trough 0.5 m (the surface rises: the depth of the tip below it grows).
+  auto board = daggerboard();
+  FoilRun run;
+  run.f.state.velocity_body = Vec3(5.0, 0.3, 0.0);
+  run.f.state.position_ned = Vec3(0, 0, -0.6);
+  run_in(run, board, HeadSea(0.1, 8.0, 0.0));
+  EXPECT_NEAR(run.out[4], 0.7, 1e-12);
+  run_in(run, board, HeadSea(0.1, 8.0, std::numbers::pi));
+  EXPECT_NEAR(run.out[4], 0.5, 1e-12);
+}

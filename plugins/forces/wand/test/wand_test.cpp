@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "../wand.hpp"
 #include "test_support.hpp"
@@ -450,4 +451,70 @@ TEST(Wand, EvaluationIsFast) {
   RecordProperty("ns_per_evaluation", std::to_string(ns));
   std::printf("wand evaluate: %.0f ns\n", ns);
   EXPECT_LT(ns, 20000.0);  // loose: shared machines; the target is < 1000 ns
+}
+
+namespace {
+// A deep-water Airy wave travelling along x, towards -x (from ahead of a boat heading
+// north: a head sea) or +x (a following sea): eta = a cos chi, chi = k (-+x) - omega t +
+// phase, orbital velocity a omega e^(-k z) (cos chi along the travel, sin chi up) (Newman,
+// Marine Hydrodynamics, 1977, 6.3), as plugins/environment/waves gives it.
+class TravellingWave final : public EnvironmentField {
+ public:
+  TravellingWave(double amplitude, double wave_length, double phase, bool head)
+      : a_(amplitude), k_(2.0 * std::numbers::pi / wave_length), omega_(std::sqrt(standard_gravity * k_)),
+        phase_(phase), to_(head ? -1.0 : 1.0) {}
+  EnvironmentSample at(const Vec3& p, double t) const override {
+    const double chi = to_ * k_ * p.x() - omega_ * t + phase_, decay = std::exp(-k_ * std::max(0.0, p.z()));
+    EnvironmentSample s;
+    s.surface_elevation = a_ * std::cos(chi);
+    s.surface_velocity_ned = Vec3(to_ * a_ * omega_ * decay * std::cos(chi), 0.0, -a_ * omega_ * decay * std::sin(chi));
+    return s;
+  }
+  // The phase that puts a crest at x at t = 0.
+  static double crest_at(double x, double wave_length, bool head) {
+    return -(head ? -1.0 : 1.0) * 2.0 * std::numbers::pi / wave_length * x;
+  }
+
+ private:
+  double a_, k_, omega_, phase_, to_;
+};
+}  // namespace
+
+TEST(Wand, PassingCrestSwingsTheWandAftAndPutsTheFlapDown) {
+  // A 40 m head sea of 5 cm amplitude, pivot 0.7 m above still water, 4 m/s. Where the
+  // rod meets the calm surface: x_c = pivot x - s_c sin(a). A crest there raises the
+  // surface under the wand, as a lower boat: the wand swings aft (larger angle) and the
+  // flap goes trailing edge down (more lift, the boat climbs back); a trough, the reverse.
+  auto wand = make();
+  WandRun calm;
+  calm.at(0.7, 4.0)(wand);
+  const double s_c = length - calm.out[immersed];
+  const double x_c = pivot.x() - s_c * std::sin(calm.out[angle]);
+  const double lambda = 40.0;
+  WandRun crest, trough, following;
+  crest.at(0.7, 4.0)(wand, TravellingWave(0.05, lambda, TravellingWave::crest_at(x_c, lambda, true), true));
+  trough.at(0.7, 4.0)(wand, TravellingWave(0.05, lambda, TravellingWave::crest_at(x_c, lambda, true) + std::numbers::pi, true));
+  EXPECT_GT(crest.out[angle], calm.out[angle]);
+  EXPECT_GT(crest.out[flap], calm.out[flap]);
+  EXPECT_LT(trough.out[angle], calm.out[angle]);
+  EXPECT_LT(trough.out[flap], calm.out[flap]);
+  EXPECT_NEAR(crest.out[ride_height], 0.7 - 0.05 * std::cos(2.0 * std::numbers::pi / lambda * (pivot.x() - x_c)), 1e-12);
+  // Under a crest the water moves with the wave: aft in a head sea (against the rod,
+  // more drag, further aft), forward in a following sea.
+  following.at(0.7, 4.0)(wand, TravellingWave(0.05, lambda, TravellingWave::crest_at(x_c, lambda, false), false));
+  EXPECT_GT(crest.out[angle], following.out[angle]);
+  // The largest angle comes with the crest near the crossing: over one wavelength of
+  // crest positions, within a twentieth of a wavelength of x_c.
+  double best = -1.0, x_best = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const double x = x_c - 0.5 * lambda + lambda * i / 200.0;
+    WandRun r;
+    r.at(0.7, 4.0)(wand, TravellingWave(0.05, lambda, TravellingWave::crest_at(x, lambda, true), true));
+    if (r.out[angle] > best) {
+      best = r.out[angle];
+      x_best = x;
+    }
+  }
+  EXPECT_NEAR(x_best, x_c, lambda / 20.0);
+  RecordProperty("crest_offset_m", std::to_string(x_best - x_c));
 }
