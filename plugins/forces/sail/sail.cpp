@@ -144,6 +144,9 @@ ParameterSchema Sail::schema() {
   s.real("run_band", "rad", "lift fades to zero linearly over this band before AWA 180 deg (no lift direction "
                             "on a dead run)")
       .with_default(5.0 * deg).in_range(1e-3, 0.5);
+  s.integer("wind_strips", "1: the wind at the centre of effort; N > 1: the area-weighted wind of N strips up the "
+                           "sail, so a wind gradient and twist act over its height (README.md)")
+      .with_default(1LL).in_range(1, 50);
   return s;
 }
 
@@ -230,6 +233,45 @@ Sail::Sail(const Parameters& p)
   // The bow direction in the plane normal to the mast, for the effective AWA.
   plane_forward_ = (Vec3::UnitX() - Vec3::UnitX().dot(mast_axis_) * mast_axis_).normalized();
   fcd_full_ = fcdmult(1.0);
+
+  // Strips of equal height up the (reefed) luff, sampled at their middles s_i = (i + 1/2)
+  // / N, weighted by their area, i.e. by the chord c(s) = E [(1 - s) + 3 roach s (1 - s)]
+  // (a triangle plus a parabolic roach, zero at head and foot, whose integral is the
+  // ORC area 1/2 P E (1 + roach)). The weights do not change with reef.
+  const auto strips = static_cast<std::size_t>(p.integer("wind_strips"));
+  if (strips > 1) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < strips; ++i) {
+      const double si = (static_cast<double>(i) + 0.5) / static_cast<double>(strips);
+      const double c = (1.0 - si) + 3.0 * roach_ * si * (1.0 - si);
+      strip_height_.push_back(si);
+      strip_weight_.push_back(c);
+      total += c;
+    }
+    for (double& w : strip_weight_) w /= total;
+  }
+}
+
+void Sail::strip_wind(const ForceInput& in, const Mat3& r_be, double reef, Vec3& v, Vec3& vn) const {
+  // Each strip's air velocity relative to it (body axes), at the CE's distance aft of the
+  // mast and the strip's height: vn_i its part normal to the mast. The sail sees their
+  // area-weighted mean direction with the area-weighted mean dynamic pressure:
+  // |vn|^2 = sum w_i |vn_i|^2 (forces scale with q, so the mean is taken on q).
+  v.setZero();
+  Vec3 vn_mean = Vec3::Zero();
+  double q_mean = 0.0;
+  const Vec3 aft = (ce_aft_fraction_ * reef * foot_) * boom_axis_;
+  for (std::size_t i = 0; i < strip_height_.size(); ++i) {
+    const Vec3 point = mast_foot_ + (boom_height_ + strip_height_[i] * reef * luff_) * mast_axis_ + aft;
+    const EnvironmentSample e = in.environment.at(in.state.position_ned + r_be * point, in.time);
+    const Vec3 vi = r_be.transpose() * e.wind_ned - frames::point_velocity_body(in.state, point);
+    const Vec3 vni = vi - vi.dot(mast_axis_) * mast_axis_;
+    v += strip_weight_[i] * vi;
+    vn_mean += strip_weight_[i] * vni;
+    q_mean += strip_weight_[i] * vni.squaredNorm();
+  }
+  const double n = vn_mean.norm();
+  vn = n > 0.0 ? vn_mean * (std::sqrt(q_mean) / n) : vn_mean;
 }
 
 std::vector<std::string> Sail::outputs() const {
@@ -311,8 +353,15 @@ Wrench Sail::solve(const ForceInput& in, std::span<double> out) const {
   const EnvironmentSample env = in.environment.at(ce_ned, in.time);
   // Apparent wind at the CE, with the point's own velocity (thesis 3.3.1.3), as
   // frames::apparent_wind computes it, reusing r_be.
-  // Air velocity relative to the CE (where the air goes), body axes.
-  const Vec3 v = r_be.transpose() * env.wind_ned - frames::point_velocity_body(in.state, ce);
+  // Air velocity relative to the CE (where the air goes), body axes; vn its part normal
+  // to the mast. With wind strips, the sail's mean over its height instead.
+  Vec3 v, vn;
+  if (strip_height_.empty()) {
+    v = r_be.transpose() * env.wind_ned - frames::point_velocity_body(in.state, ce);
+    vn = v - v.dot(mast_axis_) * mast_axis_;
+  } else {
+    strip_wind(in, r_be, reef, v, vn);
+  }
   const HorizontalWind aw = horizontal_wind(r_be, v);
   o[awa_out] = aw.angle;
   o[aws_out] = aw.speed;
@@ -320,7 +369,6 @@ Wrench Sail::solve(const ForceInput& in, std::span<double> out) const {
   // Effective wind: the component normal to the mast, in the heeled plane of the sail (as
   // the ORC VPP; for a horizontal wind and a mast heeled by phi this is tan(beta_eff) =
   // tan(beta) cos(phi), AWS_eff = AWS sqrt(1 - sin^2 beta sin^2 phi), README.md).
-  const Vec3 vn = v - v.dot(mast_axis_) * mast_axis_;
   const double speed = vn.norm();
   const Vec3 plane_starboard = plane_forward_.cross(mast_axis_);
   // Hbi from the state: height of the mast foot above the local surface (the CE's sample).

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pasim/frames.hpp"
 #include "pasim/physics/interpolation.hpp"
@@ -45,6 +46,10 @@ class Sail final : public ForceModel {
 
  private:
   Wrench solve(const ForceInput& input, std::span<double> outputs) const;
+  // wind_strips > 1: the strips' mean relative air velocity v and its part normal to the
+  // mast vn, scaled to their mean dynamic pressure (body axes).
+  void strip_wind(const ForceInput& input, const Mat3& r_be, double reef, Vec3& v, Vec3& vn) const;
+  std::vector<double> strip_height_, strip_weight_;  // fractions of the luff; area weights (empty: the CE)
   physics::GridInterpolator coefficients_, kheff_, fcdmult_;
   bool total_drag_ = false;
   double kp_, luff_, foot_, area_, roach_, boom_height_, ce_aft_fraction_, c_eff_, fractionality_;

@@ -331,3 +331,73 @@ TEST(Sail, ApparentWindMatchesFrames) {
   EXPECT_NEAR(run.out[SailRun::awa], aw.angle, 1e-12);
   EXPECT_NEAR(run.out[SailRun::aws], aw.speed, 1e-12);
 }
+
+namespace {
+// A wind that grows and turns with height h = -z: U(h) = u10 (h / 10 m)^0.11, from
+// twd(h) = twd0 + twist h.
+class Layered final : public EnvironmentField {
+ public:
+  double u10 = 6.0, twd0 = 0.0, twist = 0.0;
+  double speed(double h) const { return u10 * std::pow(h / 10.0, 0.11); }
+  Vec3 wind(double h) const {
+    const double from = twd0 + twist * h;
+    return -speed(h) * Vec3(std::cos(from), std::sin(from), 0.0);
+  }
+  EnvironmentSample at(const Vec3& p, double) const override {
+    EnvironmentSample s;
+    s.wind_ned = wind(-p.z());
+    return s;
+  }
+};
+}  // namespace
+
+TEST(Sail, WindStripsInAUniformWindAreTheCentreOfEffortsWind) {
+  SailRun one, many;
+  for (SailRun* r : {&one, &many}) r->wind_from(50.0 * deg, 6.0);
+  auto single = with([](Parameters&) {});
+  auto strips = with([](Parameters& p) { p.set("wind_strips", 7LL); });
+  const Wrench a = one(single), b = many(strips);
+  EXPECT_NEAR(b.force.x(), a.force.x(), 1e-12 * std::abs(a.force.x()));
+  EXPECT_NEAR(b.force.y(), a.force.y(), 1e-12 * std::abs(a.force.y()));
+  EXPECT_NEAR(b.moment.x(), a.moment.x(), 1e-12 * std::abs(a.moment.x()));
+  EXPECT_NEAR(many.out[SailRun::eawa], one.out[SailRun::eawa], 1e-14);
+}
+
+TEST(Sail, WindStripsCarryAGradientAndTwistOverTheSailsHeight) {
+  // Upright, still, mast vertical: the relative wind of each strip is the true wind at
+  // its height h_i = 0.2 + 0.7 + s_i 5.185 m. Expected: AWS_eff^2 = sum w_i U(h_i)^2,
+  // w_i ~ (1 - s_i) + 3 roach s_i (1 - s_i); the angle of sum w_i v_i.
+  const double roach = 2.0 * 8.25 / (5.185 * 2.3) - 1.0;
+  const int n = 10;
+  for (const double twist : {0.0, 2.0 * deg}) {
+    SailRun run;
+    Layered layered;
+    layered.twd0 = 60.0 * deg;
+    layered.twist = twist;
+    auto strips = with([&](Parameters& p) { p.set("wind_strips", static_cast<long long>(n)); });
+    auto single = with([](Parameters&) {});
+    test::SimpleBinder binder(run.names, run.mass);
+    strips.bind(binder);
+    single.bind(binder);
+    const ForceInput in{0.0, run.state, run.mass, AdjustmentValues{run.values}, layered, {}};
+    std::array<double, 17> at_strips{}, at_ce{};
+    strips.evaluate(in, at_strips);
+    single.evaluate(in, at_ce);
+    double q = 0.0, total = 0.0;
+    Vec3 mean = Vec3::Zero();
+    for (int i = 0; i < n; ++i) {
+      const double s = (i + 0.5) / n, w = (1.0 - s) + 3.0 * roach * s * (1.0 - s);
+      const double h = 0.2 + 0.7 + s * 5.185;
+      q += w * layered.speed(h) * layered.speed(h);
+      mean += w * layered.wind(h);
+      total += w;
+    }
+    EXPECT_NEAR(at_strips[SailRun::eaws], std::sqrt(q / total), 1e-12) << twist;
+    // Heading north: the wind from starboard at angle atan2 of the mean's -east/-north.
+    EXPECT_NEAR(at_strips[SailRun::eawa], std::atan2(-mean.y(), -mean.x()), 1e-12) << twist;
+    // The CE alone sees the wind at its own height only.
+    const double h_ce = 0.2 + at_ce[SailRun::ce];
+    EXPECT_NEAR(at_ce[SailRun::eaws], layered.speed(h_ce), 1e-12);
+    EXPECT_NEAR(at_ce[SailRun::eawa], 60.0 * deg + twist * h_ce, 1e-12);
+  }
+}
