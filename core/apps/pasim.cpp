@@ -41,54 +41,64 @@ void print_progress(double fraction) {
   if (fraction >= 1.0) std::fprintf(stderr, "\n");
 }
 
+// The options of `pasim vpp`, as given on the command line (knots, degrees, text).
+struct VppOptions {
+  std::string boat, rudder = "rudder", output_dir = ".", objective = "speed";
+  std::vector<double> tws_kn{6, 8, 10, 12}, twa_deg;
+  std::vector<std::string> balances{"surge", "sway", "heave", "pitch", "yaw"}, trims, optimise, roll_by;
+  double foiling_height = 0.0, heel_deg = 0.0, max_heel_deg = 0.0;
+  bool quiet = false;
+};
+
 // `pasim vpp`: the polar of a boat (static VPP, thesis eq. 3.1 and figure 3.9).
-int vpp_command(const std::string& boat_file, const std::vector<double>& tws_kn, const std::vector<double>& twa_deg,
-                const std::vector<std::string>& balances, const std::string& rudder,
-                const std::vector<std::string>& trims, double foiling_height, const std::vector<std::string>& optimise,
-                const std::string& objective, const std::string& roll_by, double heel_deg, double max_heel_deg,
-                const std::string& output_dir, bool quiet,
-                const std::vector<std::string>& plugin_dirs) {
+int vpp_command(const VppOptions& o, const std::vector<std::string>& plugin_dirs) {
   vpp::PolarSpec spec;
-  spec.boat = boat_file;
-  for (double v : tws_kn) spec.tws.push_back(v * units::knot);
-  for (double a : twa_deg) spec.twa.push_back(a * units::deg);
-  const auto boat = load_boat(boat_file);  // for the trims' units, and to fail early
+  spec.boat = o.boat;
+  for (double v : o.tws_kn) spec.tws.push_back(v * units::knot);
+  for (double a : o.twa_deg) spec.twa.push_back(a * units::deg);
+  const auto boat = load_boat(o.boat);  // for the trims' units, and to fail early
   static const char* const names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   spec.balances = {false, false, false, false, false, false};
-  for (const auto& b : balances) {
+  for (const auto& b : o.balances) {
     const auto it = std::find(std::begin(names), std::end(names), b);
     if (it == std::end(names)) throw ConfigError(SourceLocation{}, "--balance " + b + ": one of surge, sway, heave, roll, pitch, yaw");
     spec.balances[static_cast<std::size_t>(it - std::begin(names))] = true;
   }
-  spec.rudder = rudder;
-  for (const auto& t : trims) {
+  spec.rudder = o.rudder;
+  const auto is_adjustment = [&](const std::string& name) { return boat->adjustment_index(name) < boat->adjustments.size(); };
+  for (const auto& t : o.trims) {
     const auto eq = t.find('=');
     const std::string name = t.substr(0, eq);
-    const std::size_t i = boat->adjustment_index(name);
-    if (eq == std::string::npos || i >= boat->adjustments.size())
+    if (eq == std::string::npos || !is_adjustment(name))
       throw ConfigError(SourceLocation{}, "--trim " + t + ": expected NAME=VALUE with NAME an adjustment of " + boat->name);
-    spec.trims.emplace_back(name, units::parse_quantity(t.substr(eq + 1), boat->adjustments[i].dimension));
+    spec.trims.emplace_back(name, units::parse_quantity(t.substr(eq + 1), boat->adjustments[boat->adjustment_index(name)].dimension));
   }
-  spec.foiling_height = foiling_height;
-  for (const auto& name : optimise)
-    if (boat->adjustment_index(name) >= boat->adjustments.size())
-      throw ConfigError(SourceLocation{}, "--optimise " + name + ": not an adjustment of " + boat->name);
-  spec.optimise = optimise;
-  spec.maximise_vmg = objective == "vmg";
-  if (!roll_by.empty()) {
-    if (boat->adjustment_index(roll_by) >= boat->adjustments.size())
-      throw ConfigError(SourceLocation{}, "--roll-by " + roll_by + ": not an adjustment of " + boat->name);
-    spec.roll_adjustment = roll_by;
+  spec.foiling_height = o.foiling_height;
+  for (const auto& name : o.optimise)
+    if (!is_adjustment(name) && name != vpp::held_heel_trim)
+      throw ConfigError(SourceLocation{}, "--optimise " + name + ": not an adjustment of " + boat->name + " nor 'heel'");
+  spec.optimise = o.optimise;
+  spec.maximise_vmg = o.objective == "vmg";
+  if (o.roll_by.size() > 2)
+    throw ConfigError(SourceLocation{}, "--roll-by: at most two adjustments, the crew's and then the sail's depower (e.g. crew_y,flat)");
+  for (const auto& name : o.roll_by) {
+    if (!is_adjustment(name)) throw ConfigError(SourceLocation{}, "--roll-by " + name + ": not an adjustment of " + boat->name);
+    if (std::find(o.optimise.begin(), o.optimise.end(), name) != o.optimise.end())
+      throw ConfigError(SourceLocation{}, "--roll-by " + name + ": it balances roll, so it cannot also be in --optimise");
+  }
+  if (!o.roll_by.empty()) {
+    spec.roll_adjustment = o.roll_by[0];
+    if (o.roll_by.size() == 2) spec.depower_adjustment = o.roll_by[1];
     spec.balances[3] = true;
   }
-  spec.heel = heel_deg * units::deg;
-  spec.max_heel = max_heel_deg * units::deg;
+  spec.heel = o.heel_deg * units::deg;
+  spec.max_heel = o.max_heel_deg * units::deg;
   PluginHost host = make_host(plugin_dirs);
-  const auto points = vpp::compute_polar(spec, host, !quiet && isatty(STDERR_FILENO) ? print_progress : nullptr);
-  fs::create_directories(output_dir);
-  const fs::path csv = fs::path(output_dir) / (boat->name + "_polar.csv");
-  const fs::path svg = fs::path(output_dir) / (boat->name + "_polar.svg");
-  const fs::path png = fs::path(output_dir) / (boat->name + "_polar.png");
+  const auto points = vpp::compute_polar(spec, host, !o.quiet && isatty(STDERR_FILENO) ? print_progress : nullptr);
+  fs::create_directories(o.output_dir);
+  const fs::path csv = fs::path(o.output_dir) / (boat->name + "_polar.csv");
+  const fs::path svg = fs::path(o.output_dir) / (boat->name + "_polar.svg");
+  const fs::path png = fs::path(o.output_dir) / (boat->name + "_polar.png");
   vpp::write_polar_csv(points, csv);
   vpp::write_polar_plots(points, boat->name + " polar", svg, png);
   std::size_t failed = 0;
@@ -243,38 +253,34 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
 
   auto* vpp = app.add_subcommand("vpp", "Static VPP: solve the boat's equilibria over TWS and TWA, write the polar");
-  std::string vpp_boat, vpp_rudder = "rudder", vpp_output = ".";
-  std::vector<double> vpp_tws{6, 8, 10, 12}, vpp_twa;
-  std::vector<std::string> vpp_balances{"surge", "sway", "heave", "pitch", "yaw"}, vpp_trims;
-  double vpp_foiling = 0.0;
-  bool vpp_quiet = false;
-  for (int a = 40; a <= 170; a += 10) vpp_twa.push_back(a);
-  vpp->add_option("boat", vpp_boat, "Boat file (boats/<class>/<class>.yaml)")->required()->check(CLI::ExistingFile);
-  vpp->add_option("--tws", vpp_tws, "True wind speeds, knots")->delimiter(',')->capture_default_str();
-  vpp->add_option("--twa", vpp_twa, "True wind angles, degrees")->delimiter(',')->capture_default_str();
-  vpp->add_option("--balance", vpp_balances, "Balanced DOFs (surge sway heave roll pitch yaw); the others are held")
+  VppOptions vo;
+  for (int a = 40; a <= 170; a += 10) vo.twa_deg.push_back(a);
+  vpp->add_option("boat", vo.boat, "Boat file (boats/<class>/<class>.yaml)")->required()->check(CLI::ExistingFile);
+  vpp->add_option("--tws", vo.tws_kn, "True wind speeds, knots")->delimiter(',')->capture_default_str();
+  vpp->add_option("--twa", vo.twa_deg, "True wind angles, degrees")->delimiter(',')->capture_default_str();
+  vpp->add_option("--balance", vo.balances, "Balanced DOFs (surge sway heave roll pitch yaw); the others are held")
       ->delimiter(',')->capture_default_str();
-  vpp->add_option("--rudder", vpp_rudder, "Adjustment that balances yaw")->capture_default_str();
-  vpp->add_option("--trim", vpp_trims, "Held adjustment, NAME=VALUE with units (e.g. crew_x=-0.35m; repeatable)");
-  vpp->add_option("--foiling-height", vpp_foiling,
+  vpp->add_option("--rudder", vo.rudder, "Adjustment that balances yaw")->capture_default_str();
+  vpp->add_option("--trim", vo.trims, "Held adjustment, NAME=VALUE with units (e.g. crew_x=-0.35m; repeatable)");
+  vpp->add_option("--foiling-height", vo.foiling_height,
                   "Height (m) of the body origin when foiling: also solve the foiling branch (0: displacement only)")
       ->capture_default_str();
-  std::vector<std::string> vpp_optimise;
-  std::string vpp_roll_by;
-  double vpp_heel = 0.0;
-  vpp->add_option("--roll-by", vpp_roll_by, "Adjustment that balances roll (e.g. crew_y), the heel held at --heel");
-  vpp->add_option("--heel", vpp_heel, "Held heel, degrees (positive to starboard)")->capture_default_str();
-  double vpp_max_heel = 0.0;
-  vpp->add_option("--max-heel", vpp_max_heel, "Heel limit, degrees: a point heeled beyond it is not sailable (0: none)")
-      ->capture_default_str();
-  std::string vpp_objective = "speed";
-  vpp->add_option("--optimise", vpp_optimise, "Trims chosen within their ranges at each point (NLopt BOBYQA)")
+  vpp->add_option("--roll-by", vo.roll_by,
+                  "Adjustment that balances roll with the heel held at --heel (e.g. crew_y); a second one (crew_y,flat) "
+                  "depowers the sail once the first is at the end of its range")
       ->delimiter(',');
-  vpp->add_option("--objective", vpp_objective, "What --optimise maximises")
+  vpp->add_option("--heel", vo.heel_deg, "Held heel, degrees (positive to starboard)")->capture_default_str();
+  vpp->add_option("--max-heel", vo.max_heel_deg, "Heel limit, degrees: a point heeled beyond it is not sailable (0: none)")
+      ->capture_default_str();
+  vpp->add_option("--optimise", vo.optimise,
+                  "Trims chosen within their ranges at each point (NLopt BOBYQA); 'heel' is the held heel, within "
+                  "+-max-heel (with --roll-by)")
+      ->delimiter(',');
+  vpp->add_option("--objective", vo.objective, "What --optimise maximises")
       ->check(CLI::IsMember({"speed", "vmg"}))
       ->capture_default_str();
-  vpp->add_option("-o,--output-dir", vpp_output, "Directory for <boat>_polar.csv, .svg and .png")->capture_default_str();
-  vpp->add_flag("-q,--quiet", vpp_quiet, "No progress bar");
+  vpp->add_option("-o,--output-dir", vo.output_dir, "Directory for <boat>_polar.csv, .svg and .png")->capture_default_str();
+  vpp->add_flag("-q,--quiet", vo.quiet, "No progress bar");
 
   app.add_subcommand("version", "Print the PASim version and plugin API version");
 
@@ -283,8 +289,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(scenario_file, output_dir, quiet, plugin_dirs);
     if (*vpp)
-      return vpp_command(vpp_boat, vpp_tws, vpp_twa, vpp_balances, vpp_rudder, vpp_trims, vpp_foiling, vpp_optimise,
-                         vpp_objective, vpp_roll_by, vpp_heel, vpp_max_heel, vpp_output, vpp_quiet, plugin_dirs);
+      return vpp_command(vo, plugin_dirs);
     if (*check) return check_command(check_file, plugin_dirs);
     if (*plugins) return plugins_command(describe, kind_filter, markdown_dir, plugin_dirs);
     std::cout << "pasim " << PASIM_VERSION << " (plugin API " << PASIM_API_VERSION << ")\n";

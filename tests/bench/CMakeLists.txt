@@ -8,6 +8,14 @@ target_compile_definitions(pasim_bench PRIVATE
   PASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.dynamics_smoke COMMAND pasim_bench --benchmark_min_time=0.001)
 
+# The static VPP (core/vpp): one equilibrium and the full Moth polar.
+add_executable(pasim_vpp_bench vpp_bench.cpp)
+target_link_libraries(pasim_vpp_bench PRIVATE pasim_host pasim_vpp benchmark::benchmark_main pasim_warnings)
+target_compile_definitions(pasim_vpp_bench PRIVATE
+  PASIM_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/pasim/plugins"
+  PASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.vpp_smoke COMMAND pasim_vpp_bench --benchmark_min_time=0.001 --benchmark_filter=equilibrium)
+
 # Physics models (core/physics and the force plugins): one file per model family,
 # physics_<name>_bench.cpp, all in one program.
 file(GLOB physics_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics_*_bench.cpp)

@@ -15,7 +15,18 @@ expect_in "vpp 'moth': 6 points, 6 converged, 0 not" "$out"
 # Below the take-off wind the Moth sails on its hull; at 14 kn it foils at every angle.
 grep -c '^6.000,.*,displacement,' "$work/moth/moth_polar.csv" | grep -qx 3 || fail "6 kn should be displacement"
 grep -c '^14.000,.*,foiling,' "$work/moth/moth_polar.csv" | grep -qx 3 || fail "14 kn should foil"
+# Roll balanced by the crew, then the flat once the crew is hiked out (12 kn upwind).
+out=$("$PASIM" vpp "$PASIM_SOURCE_DIR/boats/moth/moth.yaml" --tws 12 --twa 45 --trim flat=1 --trim crew_x=-0.35m \
+  --roll-by crew_y,flat --heel 20 -o "$work/depower" -q)
+expect_in "vpp 'moth': 1 points, 1 converged, 0 not" "$out"
+head -1 "$work/depower/moth_polar.csv" | grep -q "trim/crew_y,trim/flat," || fail "no crew and flat columns"
+tail -1 "$work/depower/moth_polar.csv" | awk -F, '{ if ($11 != 1.45 || $12 >= 1 || $12 <= 0) exit 1 }' || fail "crew hiked out, flat below 1"
 set +e
+err=$("$PASIM" vpp "$PASIM_SOURCE_DIR/boats/moth/moth.yaml" --roll-by crew_y,flat --optimise flat -q 2>&1)
+[ $? -eq 1 ] || fail "a roll adjustment that is also optimised should exit 1"
+expect_in "--roll-by flat: it balances roll, so it cannot also be in --optimise" "$err"
+err=$("$PASIM" vpp "$PASIM_SOURCE_DIR/boats/moth/moth.yaml" --roll-by crew_y,flat,crew_x -q 2>&1)
+expect_in "--roll-by: at most two adjustments" "$err"
 err=$("$PASIM" vpp "$PASIM_SOURCE_DIR/boats/moth/moth.yaml" --trim nothing=1 -q 2>&1)
 code=$?
 set -e

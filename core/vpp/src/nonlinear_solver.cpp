@@ -90,6 +90,7 @@ NonlinearResult solve_nonlinear(const std::function<bool(const Eigen::VectorXd&,
   KINSetFuncNormTol(mem, options.residual_tolerance);
   KINSetScaledStepTol(mem, options.step_tolerance);
   KINSetNumMaxIters(mem, options.max_iterations);
+  if (options.max_step > 0.0) KINSetMaxNewtonStep(mem, options.max_step);
   KINSetMaxSetupCalls(mem, 1);  // a fresh Jacobian every iteration: few unknowns, robustness first
   KINSetErrHandlerFn(mem, [](int, const char*, const char*, char*, void*) {}, nullptr);  // results say it
   KINSetInfoHandlerFn(mem, [](const char*, const char*, char*, void*) {}, nullptr);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include <cairo/cairo-svg.h>
@@ -19,12 +20,75 @@ namespace pasim::vpp {
 
 namespace {
 // A displacement start: a third of the wind speed, floating; a foiling start: the
-// foiling height and the wind speed (a foiler sails about at wind speed on a reach).
+// foiling height and faster than the wind (a foiler's force balance also has a slow
+// solution, pitched up near the drag hump, which is not the boat's).
 EquilibriumGuess start(bool foiling, double tws, double height) {
   EquilibriumGuess g;
-  g.speed = foiling ? std::max(tws, 4.0) : std::max(0.35 * tws, 0.5);
+  g.speed = foiling ? std::max(1.6 * tws, 6.0) : std::max(0.35 * tws, 0.5);
   g.sinkage = foiling ? -height : 0.0;
   return g;
+}
+
+EquilibriumSpec point_spec(const PolarSpec& spec, double tws, double twa) {
+  EquilibriumSpec e;
+  e.tws = tws;
+  e.twa = twa;
+  e.balances = spec.balances;
+  e.rudder = spec.rudder;
+  e.roll_adjustment = spec.roll_adjustment;
+  e.depower_adjustment = spec.depower_adjustment;
+  e.heel = spec.heel;
+  e.max_heel = spec.max_heel;
+  e.trims = spec.trims;
+  return e;
+}
+
+int rank(const PolarPoint& p) { return (p.result.converged ? 2 : 0) + (p.result.within_ranges ? 1 : 0); }
+
+// One branch's solution at one point from `guess`: the equilibrium, the optimised trims
+// (thesis figure 3.9), and the mode it ended in.
+PolarPoint solve_point(Equilibrium& equilibrium, const PolarSpec& spec, const std::string& mode,
+                       const EquilibriumGuess& guess) {
+  const EquilibriumSpec& e = equilibrium.spec();
+  for (const auto& [name, value] : spec.trims) equilibrium.set_trim(name, value);
+  PolarPoint p{e.tws, e.twa, mode, equilibrium.solve(guess), {}};
+  if (!spec.optimise.empty() && p.result.converged) {
+    const TrimResult t = optimise_trims(equilibrium, spec.optimise, p.result.solution,
+                                        spec.maximise_vmg ? TrimObjective::vmg : TrimObjective::speed);
+    if (t.converged) {
+      p.result = t.equilibrium;
+      p.trims = t.trims;
+    }
+  }
+  // The mode is where the branch ended: a foiling start that fell back onto the hull
+  // is a displacement solution, a hull start that trims lifted out is foiling.
+  if (spec.foiling_height > 0.0 && p.result.converged)
+    p.mode = p.result.solution.sinkage < -0.5 * spec.foiling_height ? "foiling" : "displacement";
+  if (!spec.roll_adjustment.empty()) p.trims.emplace_back(spec.roll_adjustment, p.result.solution.roll_trim);
+  if (!spec.depower_adjustment.empty())
+    p.trims.emplace_back(spec.depower_adjustment, std::isnan(p.result.solution.depower_trim)
+                                                      ? equilibrium.trim(spec.depower_adjustment)
+                                                      : p.result.solution.depower_trim);
+  return p;
+}
+
+// A branch's solution at TWS `from` carried to TWS `to` at the same TWA in steps of at
+// most 2 kn (natural-parameter continuation in the wind speed; Allgower & Georg,
+// "Introduction to numerical continuation methods", SIAM 2003, ch. 1): the solution at
+// the last step before `to`, as a start there, or nothing if a step is lost.
+std::optional<EquilibriumGuess> continue_in_tws(const PolarSpec& spec, host::PluginHost& host, double twa,
+                                                const std::string& mode, double from, EquilibriumGuess guess,
+                                                double to) {
+  constexpr double max_step = 2.0 * units::knot;
+  const int steps = static_cast<int>(std::ceil(std::abs(to - from) / max_step));
+  for (int k = 1; k < steps; ++k) {
+    const double tws = from + (to - from) * k / steps;
+    Equilibrium equilibrium(spec.boat, host, point_spec(spec, tws, twa));
+    const PolarPoint p = solve_point(equilibrium, spec, mode, guess);
+    if (rank(p) != 3 || p.mode != mode) return std::nullopt;
+    guess = p.result.solution;
+  }
+  return guess;
 }
 }  // namespace
 
@@ -33,65 +97,78 @@ std::vector<PolarPoint> compute_polar(const PolarSpec& spec, host::PluginHost& h
   std::vector<PolarPoint> points;
   const std::size_t total = spec.tws.size() * spec.twa.size();
   std::size_t done = 0;
+  // Warm starts per branch: the last point of this TWS (along the TWA sweep) and the
+  // same TWA at an earlier TWS (continuation in wind speed, which a cold start at a
+  // high TWS needs: the crew hiked out and the sail depowered are far from any start).
+  struct Earlier {
+    double tws = 0.0;
+    EquilibriumGuess solution;
+  };
+  std::map<std::string, std::vector<std::optional<Earlier>>> earlier;
   for (double tws : spec.tws) {
     std::map<std::string, EquilibriumGuess> warm;  // per branch, along the TWA sweep
-    for (double twa : spec.twa) {
-      EquilibriumSpec e;
-      e.tws = tws;
-      e.twa = twa;
-      e.balances = spec.balances;
-      e.rudder = spec.rudder;
-      e.roll_adjustment = spec.roll_adjustment;
-      e.heel = spec.heel;
-      e.max_heel = spec.max_heel;
-      e.trims = spec.trims;
-      Equilibrium equilibrium(spec.boat, host, e);
+    std::set<std::string> lighter_tried;
+    for (std::size_t a = 0; a < spec.twa.size(); ++a) {
+      const double twa = spec.twa[a];
+      Equilibrium equilibrium(spec.boat, host, point_spec(spec, tws, twa));
       std::vector<PolarPoint> candidates;
       for (const bool foiling : {false, true}) {
         if (foiling && !(spec.foiling_height > 0.0)) continue;
         const std::string mode = foiling ? "foiling" : "displacement";
-        // Starts: the last solution of this branch, then the branch's own start; a
-        // foiler's force balance has a slow (pitched-up, near the hump) and a fast
-        // solution, so the foiling branch also starts faster than the wind.
+        auto& column = earlier[mode];
+        column.resize(spec.twa.size());
         std::vector<EquilibriumGuess> starts;
         if (warm.count(mode)) starts.push_back(warm[mode]);
-        starts.push_back(start(foiling, tws, spec.foiling_height));
-        if (foiling) {
-          EquilibriumGuess fast = start(true, tws, spec.foiling_height);
-          fast.speed = std::max(1.6 * tws, 6.0);
-          starts.push_back(fast);
-        }
+        if (column[a]) starts.push_back(column[a]->solution);
+        EquilibriumGuess cold = start(foiling, tws, spec.foiling_height);
+        // A cold start puts the crew where the boat file (or --trim) has it.
+        if (!spec.roll_adjustment.empty()) cold.roll_trim = equilibrium.trim(spec.roll_adjustment);
+        starts.push_back(cold);
         std::optional<PolarPoint> best_here;
-        for (const auto& guess : starts) {
-          for (const auto& [name, value] : spec.trims) equilibrium.set_trim(name, value);
-          PolarPoint p{tws, twa, mode, equilibrium.solve(guess), {}};
-          if (!spec.optimise.empty() && p.result.converged) {
-            // Trims chosen on this branch from its equilibrium (thesis figure 3.9).
-            const TrimResult t = optimise_trims(equilibrium, spec.optimise, p.result.solution,
-                                                spec.maximise_vmg ? TrimObjective::vmg : TrimObjective::speed);
-            if (t.converged) {
-              p.result = t.equilibrium;
-              p.trims = t.trims;
-            }
-          }
-          // A foiling start that fell back onto the hull is the displacement solution.
-          if (foiling && p.result.converged && p.result.solution.sinkage > -0.5 * spec.foiling_height) p.mode = "displacement";
-          if (!spec.roll_adjustment.empty()) p.trims.emplace_back(spec.roll_adjustment, p.result.solution.roll_trim);
-          const auto rank = [](const PolarPoint& q) { return (q.result.converged ? 2 : 0) + (q.result.within_ranges ? 1 : 0); };
+        const auto consider = [&](const EquilibriumGuess& guess) {
+          PolarPoint p = solve_point(equilibrium, spec, mode, guess);
           const bool better = !best_here || rank(p) > rank(*best_here) ||
                               (rank(p) == rank(*best_here) && p.result.solution.speed > best_here->result.solution.speed);
           if (better) best_here = p;
-          if (!foiling && p.result.converged) break;  // one displacement solution is enough
+          // One displacement solution is enough; the first sailable foiling one is the
+          // branch's (warm starts follow the branch, the cold start is faster than the wind).
+          return foiling ? p.mode == mode && rank(p) == 3 : p.result.converged;
+        };
+        bool found = false;
+        for (const auto& guess : starts)
+          if ((found = consider(guess))) break;
+        // No start along this sweep and lost from the others: carried from the earlier
+        // TWS in small steps (where the sweep has a solution, a branch lost along it has
+        // ended, as the foiling one does upwind).
+        if (!found && !warm.count(mode) && column[a] && std::abs(tws - column[a]->tws) > 2.0 * units::knot + 1e-9) {
+          if (const auto carried = continue_in_tws(spec, host, twa, mode, column[a]->tws, column[a]->solution, tws))
+            found = consider(*carried);
         }
-        if (best_here->result.converged) warm[mode] = best_here->result.solution;
+        // No earlier solution at all (the first wind speed): from a cold start in two
+        // thirds of the wind, where the sail's moments are half as large, carried up;
+        // once per sweep and branch (a branch that does not exist costs one try).
+        if (!found && !warm.count(mode) && !column[a] && !lighter_tried.count(mode)) {
+          lighter_tried.insert(mode);
+          const double lighter = 2.0 / 3.0 * tws;
+          Equilibrium light(spec.boat, host, point_spec(spec, lighter, twa));
+          EquilibriumGuess g = start(foiling, lighter, spec.foiling_height);
+          if (!spec.roll_adjustment.empty()) g.roll_trim = light.trim(spec.roll_adjustment);
+          const PolarPoint p = solve_point(light, spec, mode, g);
+          if (rank(p) == 3 && p.mode == mode) {
+            if (const auto carried = continue_in_tws(spec, host, twa, mode, lighter, p.result.solution, tws))
+              consider(*carried);
+          }
+        }
+        if (best_here->result.converged && best_here->mode == mode) {
+          warm[mode] = best_here->result.solution;
+          column[a] = Earlier{tws, best_here->result.solution};
+        }
         candidates.push_back(*best_here);
       }
       // The faster converged branch is the boat's; if none converged, report the first.
-      const auto best = std::max_element(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-        const int ra = (a.result.converged ? 2 : 0) + (a.result.within_ranges ? 1 : 0);
-        const int rb = (b.result.converged ? 2 : 0) + (b.result.within_ranges ? 1 : 0);
-        if (ra != rb) return ra < rb;
-        return a.result.solution.speed < b.result.solution.speed;
+      const auto best = std::max_element(candidates.begin(), candidates.end(), [](const auto& p, const auto& q) {
+        if (rank(p) != rank(q)) return rank(p) < rank(q);
+        return p.result.solution.speed < q.result.solution.speed;
       });
       points.push_back(*best);
       if (progress) progress(static_cast<double>(++done) / static_cast<double>(total));

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,15 +37,25 @@ struct EquilibriumSpec {
   // With balances[roll]: the adjustment that balances roll (the crew's y, thesis 3.7.3)
   // with the heel held at `heel`; empty: the heel itself is the unknown.
   std::string roll_adjustment;
+  // With a roll adjustment: the sail's depower (flat, reef) that balances roll once the
+  // crew is at the end of its range (the sailor hikes fully, then flattens the sail, as
+  // a real crew does and as VPPs with a flat parameter do (Kerwin 1978, "A velocity
+  // prediction program for ocean racing yachts", MIT report 78-11); empty: none.
+  std::string depower_adjustment;
   double heel = 0.0;  // rad, the held heel (used when roll is not solved by the heel)
   double max_heel = 0.0;  // rad; > 0: an equilibrium heeled beyond it is not sailable (within_ranges false)
   std::vector<std::pair<std::string, double>> trims;  // adjustments held (SI)
 };
 
+// The name of the held heel as a trim (Equilibrium::set_trim).
+inline constexpr const char* held_heel_trim = "heel";
+
 // A starting point (warm start): the unknowns as a state plus the rudder.
 struct EquilibriumGuess {
   double speed = 1.0, leeway = 0.0, sinkage = 0.0, heel = 0.0, pitch = 0.0, rudder = 0.0;
   double roll_trim = 0.0;  // the roll adjustment's value (SI), when it balances roll
+  // The depower adjustment's value (SI); NaN: its held trim.
+  double depower_trim = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct EquilibriumResult {
@@ -53,6 +64,8 @@ struct EquilibriumResult {
   std::array<double, 6> accelerations{};  // residual body accelerations (m/s^2, rad/s^2)
   NonlinearResult solver;
   bool converged = false;
+  // The depower adjustment balances roll (the crew at the end of its range).
+  bool depowered = false;
   // The adjustments solved for (rudder, roll adjustment) lie within their ranges and
   // the heel within max_heel: a converged equilibrium outside them is not sailable
   // (crew limits, rudder stops, heel limit).
@@ -71,8 +84,11 @@ class Equilibrium {
   // The residual body accelerations (u', v', w', p', q', r') at a guess.
   std::array<double, 6> accelerations(const EquilibriumGuess& guess);
 
-  // Trims: an adjustment's value (SI) and its range in the boat file. Throws
-  // ConfigError for an unknown name.
+  // Trims: an adjustment's value (SI) and its range in the boat file, or the held heel
+  // (held_heel_trim, when the boat has no adjustment of that name; its range is
+  // +-max_heel), which a sailor chooses too (a Moth's windward heel). Throws
+  // ConfigError for an unknown name, or for the heel when it is not held by a roll
+  // adjustment with a heel limit.
   void set_trim(const std::string& adjustment, double value);
   double trim(const std::string& adjustment) const;
   std::pair<double, double> trim_range(const std::string& adjustment) const;
@@ -81,13 +97,19 @@ class Equilibrium {
  private:
   RigidBodyState state_of(const EquilibriumGuess& guess) const;
   EquilibriumResult solve(const EquilibriumGuess& guess, const std::vector<int>& dofs);
+  EquilibriumResult solve_staged(const EquilibriumGuess& guess, const std::vector<int>& dofs);
+  EquilibriumResult solve_depowered(const EquilibriumGuess& guess, const std::vector<int>& dofs);
+  bool inside(std::size_t adjustment, double value) const;
+  bool is_held_heel(const std::string& name) const;
   std::size_t index_of(const std::string& adjustment) const;
   EquilibriumSpec spec_;
   std::unique_ptr<host::ScenarioSpec> scenario_;
   std::unique_ptr<host::Simulation> simulation_;
   std::vector<double> adjustments_;
-  std::size_t rudder_index_ = 0, roll_index_ = 0;
-  bool has_rudder_ = false, has_roll_adjustment_ = false;
+  std::size_t rudder_index_ = 0, roll_index_ = 0, depower_index_ = 0;
+  bool has_rudder_ = false, has_roll_adjustment_ = false, has_depower_ = false;
+  bool roll_by_depower_ = false;  // in the current solve, the depower is the roll unknown
+  double depower_held_ = 0.0;     // the depower adjustment's trim (full power for this point)
 };
 
 }  // namespace pasim::vpp

@@ -19,6 +19,10 @@ struct NonlinearOptions {
   double residual_tolerance = 1e-8;  // on the scaled residual's max norm
   double step_tolerance = 1e-12;     // on the scaled step
   long max_iterations = 100;
+  // Longest Newton step, in the scaled norm (KINSetMaxNewtonStep); 0: KINSOL's default
+  // (1000 times the scaled start). A bound keeps the iteration near its start, where
+  // a model with several equilibria has the one sought.
+  double max_step = 0.0;
 };
 
 struct NonlinearResult {

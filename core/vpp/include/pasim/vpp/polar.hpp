@@ -20,6 +20,7 @@ struct PolarSpec {
   std::array<bool, 6> balances{true, true, true, false, true, true};
   std::string rudder;
   std::string roll_adjustment;  // balances roll with the heel held at `heel` (empty: heel solves roll)
+  std::string depower_adjustment;  // balances roll once the crew is at its end (empty: none)
   double heel = 0.0;
   double max_heel = 0.0;  // rad, heel limit of a sailable point (0: none)
   std::vector<std::pair<std::string, double>> trims;
