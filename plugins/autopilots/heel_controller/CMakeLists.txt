@@ -1,0 +1,2 @@
+pasim_add_plugin(heel_controller autopilot SOURCES heel_controller.cpp LIBRARIES pasim_control_support)
+pasim_add_plugin_test(SOURCES heel_controller.cpp test/heel_controller_test.cpp test/moth_heel_test.cpp)
