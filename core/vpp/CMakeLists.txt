@@ -7,7 +7,7 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunmatrixdense sun
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
-add_library(pasim_vpp STATIC src/nonlinear_solver.cpp src/equilibrium.cpp src/polar.cpp src/trim_optimiser.cpp src/seed.cpp)
+add_library(pasim_vpp STATIC src/nonlinear_solver.cpp src/equilibrium.cpp src/polar.cpp src/trim_optimiser.cpp src/seed.cpp src/linearise.cpp src/lqr.cpp)
 target_include_directories(pasim_vpp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pasim_vpp
   PUBLIC pasim_host Eigen3::Eigen
