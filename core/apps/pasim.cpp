@@ -15,6 +15,7 @@
 #include "host/simulation.hpp"
 #include "pasim/vpp/polar.hpp"
 #include "pasim/vpp/seed.hpp"
+#include "linearise_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace pasim;
@@ -282,6 +283,7 @@ int main(int argc, char** argv) {
   vpp->add_option("-o,--output-dir", vo.output_dir, "Directory for <boat>_polar.csv, .svg and .png")->capture_default_str();
   vpp->add_flag("-q,--quiet", vo.quiet, "No progress bar");
 
+  const apps::LineariseCommand linearise(app, plugin_dirs);
   app.add_subcommand("version", "Print the PASim version and plugin API version");
 
   CLI11_PARSE(app, argc, argv);
@@ -290,6 +292,7 @@ int main(int argc, char** argv) {
     if (*run) return run_command(scenario_file, output_dir, quiet, plugin_dirs);
     if (*vpp)
       return vpp_command(vo, plugin_dirs);
+    if (linearise.selected()) return linearise.run();
     if (*check) return check_command(check_file, plugin_dirs);
     if (*plugins) return plugins_command(describe, kind_filter, markdown_dir, plugin_dirs);
     std::cout << "pasim " << PASIM_VERSION << " (plugin API " << PASIM_API_VERSION << ")\n";

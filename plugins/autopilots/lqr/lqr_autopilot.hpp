@@ -1,0 +1,65 @@
+// Discrete linear-quadratic regulator about a steady state (issue 7; docs/control.md):
+//
+//   u = u0 - K (x - x0)
+//
+// on the states and inputs of a gain file written by `pasim linearise` (the static
+// VPP's equilibrium x0, u0 and the gain K of the sampled DARE), recomputed every `dt`
+// of the gain file and held in between (the zero-order hold the gain was designed
+// for), each input clamped to its range (the host then applies the range and rate
+// limits too). Angles (heel, pitch, heading) are differenced on the circle; the
+// heading reference may be moved (`heading:`) when the run's wind comes from another
+// direction than the equilibrium's (heading 0, wind from the TWA).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pasim/plugin.hpp"
+
+namespace pasim::plugins {
+
+class LqrAutopilot final : public Autopilot {
+ public:
+  // The packed rigid-body state's coordinates (host::pack order), as gain files name them.
+  static constexpr std::array<const char*, 12> state_names = {"north", "east", "down", "heel", "pitch", "heading",
+                                                              "u",     "v",    "w",    "p",    "q",     "r"};
+  struct Input {
+    std::string name;
+    double u0 = 0.0, minimum = 0.0, maximum = 0.0;  // SI
+    units::Dimension dimension;
+    SourceLocation where;
+  };
+
+  static ParameterSchema schema();
+  explicit LqrAutopilot(const Parameters& parameters);
+  std::vector<std::string> owned_adjustments() const override;
+  void bind(const BindingContext& context) override;
+  void reset() override;
+  void control(const ControlInput& input, std::span<double> demands) override;
+
+  // The demands for state `s` (before holding between control periods).
+  std::vector<double> law(const RigidBodyState& s) const;
+  const Eigen::MatrixXd& gain() const noexcept { return k_; }
+  const std::vector<int>& states() const noexcept { return states_; }
+  const Eigen::VectorXd& x0() const noexcept { return x0_; }
+  const std::vector<Input>& inputs() const noexcept { return inputs_; }
+  double period() const noexcept { return dt_; }
+
+ private:
+  void read_gain_file(const std::filesystem::path& file);
+  std::vector<int> states_;
+  Eigen::VectorXd x0_;
+  std::vector<Input> inputs_;
+  Eigen::MatrixXd k_;
+  double dt_ = 0.0, boat_mass_ = 0.0;
+  std::string boat_;
+  SourceLocation dt_where_, mass_where_;
+  // Run state: steps since the last update, the held demands.
+  long long steps_per_update_ = 0, step_ = 0;
+  std::vector<double> held_;
+};
+
+}  // namespace pasim::plugins
