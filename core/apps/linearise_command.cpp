@@ -26,6 +26,7 @@ struct LineariseOptions {
   std::string boat, rudder = "rudder", output;
   double tws_kn = 10.0, twa_deg = 90.0, foiling_height = 0.0, heel_deg = 0.0, dt = 0.05;
   double relative_step = vpp::LinearModelSpec{}.relative_step;
+  bool input_rates = false;
   std::vector<std::string> balances{"surge", "sway", "heave", "pitch", "yaw"}, trims, roll_by;
   std::vector<std::string> dofs{"surge", "sway", "heave", "roll", "pitch", "yaw"};
   std::vector<std::string> states{"down", "heel", "pitch", "u", "v", "w", "p", "q", "r"};
@@ -111,6 +112,9 @@ LineariseCommand::LineariseCommand(CLI::App& app, const std::vector<std::string>
                             "states not given are not weighted")->delimiter(',');
   c->add_option("--r", o.r, "Input weights by Bryson's rule, NAME=largest acceptable excursion (crew_y=0.3m), one per input")
       ->delimiter(',');
+  c->add_flag("--input-rates", o.input_rates,
+              "Design on the inputs' rates: the inputs become states (--q NAME=excursion) and their rates the inputs "
+              "(--r NAME=rate, e.g. the adjustment's rate limit), so the gains respect the rate limits");
   c->add_option("--dt", o.dt, "Control period of the discrete LQR, s")->capture_default_str();
   c->add_option("--relative-step", o.relative_step, "Relative central-difference step (default eps^(1/3))")->capture_default_str();
   c->add_option("-o,--output", o.output, "LQR gain file to write (YAML; needs --inputs, --q and --r)");
@@ -196,7 +200,7 @@ int LineariseCommand::run() const {
       std::cout << fmt::format("  note: {}' = {:.3g} {}/s at the operating point (not an equilibrium in it)\n",
                                m.state_names[static_cast<std::size_t>(i)], m.residual[i], vpp::state_unit(k));
   }
-  Eigen::VectorXd scales(m.a.rows());
+  Eigen::VectorXd scales(m.a.rows());  // typical sizes, for the mode descriptions
   for (Eigen::Index i = 0; i < scales.size(); ++i) scales[i] = vpp::typical_size(m.states[static_cast<std::size_t>(i)]);
   std::cout << fmt::format("open-loop modes ({} states: {}):\n", m.states.size(), fmt::join(m.state_names, ", "));
   print_modes(vpp::modes(m.a, m.state_names, scales));
@@ -205,19 +209,37 @@ int LineariseCommand::run() const {
   if (m.inputs.empty() || o.q.empty() || o.r.empty() || o.output.empty())
     throw ConfigError(SourceLocation{}, "an LQR gain file needs --inputs, --q, --r and -o FILE.yaml");
   if (!(o.dt > 0.0)) throw ConfigError(SourceLocation{}, "--dt must be > 0 s");
-  // Bryson's rule (Bryson & Ho, "Applied Optimal Control", 1975, sec. 5.4): Q_ii =
-  // 1 / (largest acceptable x_i)^2, R_jj = 1 / (largest acceptable u_j)^2.
-  const auto n = m.a.rows(), p = m.b.cols();
+  // Bryson's rule (Bryson & Ho, "Applied Optimal Control", 1975, ch. 5): Q_ii =
+  // 1 / (largest acceptable x_i)^2, R_jj = 1 / (largest acceptable u_j)^2. With
+  // --input-rates the inputs are states too (weighted by --q NAME=excursion) and the
+  // rates are the inputs (--r NAME=rate, e.g. the adjustment's rate limit).
+  const auto p = m.b.cols();
+  Eigen::MatrixXd a = m.a, b = m.b;
+  std::vector<std::string> names = m.state_names;
+  if (o.input_rates) {
+    const vpp::RateAugmented ra = vpp::with_input_rates(m);
+    a = ra.a;
+    b = ra.b;
+    names = ra.names;
+    scales.conservativeResize(a.rows());
+    for (Eigen::Index j = 0; j < p; ++j) {
+      const auto& adj = boat->adjustments[m.input_indices[static_cast<std::size_t>(j)]];
+      scales[m.a.rows() + j] = 0.1 * (adj.maximum - adj.minimum);
+    }
+  }
+  const auto n = a.rows();
+  const auto input_dimension = [&](const std::string& nm) { return boat->adjustments[boat->adjustment_index(nm)].dimension; };
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n), r = Eigen::MatrixXd::Zero(p, p);
   for (const auto& text : o.q) {
     const auto [name, v] = weight(text, "--q", [&](const std::string& nm) {
-      const auto it = std::find(m.state_names.begin(), m.state_names.end(), nm);
-      if (it == m.state_names.end())
+      const auto it = std::find(names.begin(), names.end(), nm);
+      if (it == names.end())
         throw ConfigError(SourceLocation{}, "--q " + text + ": '" + nm + "' is not one of the --states (" +
-                                                fmt::format("{}", fmt::join(m.state_names, ", ")) + ")");
-      return vpp::state_dimension(vpp::state_index(nm));
+                                                fmt::format("{}", fmt::join(names, ", ")) + ")" +
+                                                (o.input_rates ? "" : "; the inputs are states only with --input-rates"));
+      return it - names.begin() < m.a.rows() ? vpp::state_dimension(vpp::state_index(nm)) : input_dimension(nm);
     });
-    const auto i = std::find(m.state_names.begin(), m.state_names.end(), name) - m.state_names.begin();
+    const auto i = std::find(names.begin(), names.end(), name) - names.begin();
     q(i, i) = 1.0 / (v * v);
   }
   for (const auto& text : o.r) {
@@ -226,7 +248,7 @@ int LineariseCommand::run() const {
       if (it == m.inputs.end())
         throw ConfigError(SourceLocation{}, "--r " + text + ": '" + nm + "' is not one of the --inputs (" +
                                                 fmt::format("{}", fmt::join(m.inputs, ", ")) + ")");
-      return boat->adjustments[boat->adjustment_index(nm)].dimension;
+      return o.input_rates ? input_dimension(nm) / units::Dimension::time() : input_dimension(nm);
     });
     const auto j = std::find(m.inputs.begin(), m.inputs.end(), name) - m.inputs.begin();
     r(j, j) = 1.0 / (v * v);
@@ -235,7 +257,7 @@ int LineariseCommand::run() const {
     if (r(j, j) == 0.0) throw ConfigError(SourceLocation{}, "--r: give a weight for every input (missing " + m.inputs[static_cast<std::size_t>(j)] + ")");
   vpp::LqrResult lqr;
   try {
-    lqr = vpp::discrete_lqr(m.a, m.b, o.dt, q, r, m.state_names);
+    lqr = vpp::discrete_lqr(a, b, o.dt, q, r, names);
   } catch (const vpp::LqrError& x) {
     throw ConfigError(SourceLocation{}, x.what());
   }
@@ -253,15 +275,15 @@ int LineariseCommand::run() const {
       mode.natural_frequency = std::abs(sk);
       mode.damping_ratio = -sk.real() / std::abs(sk);
       mode.period = sk.imag() > 0.0 ? 2.0 * M_PI / sk.imag() : 0.0;
-      mode.description = vpp::dominant_states(d.eigenvectors().col(k), m.state_names, scales);
+      mode.description = vpp::dominant_states(d.eigenvectors().col(k), names, scales);
       cl.push_back(mode);
     }
-    std::sort(cl.begin(), cl.end(), [](const auto& a, const auto& b) { return a.eigenvalue.real() > b.eigenvalue.real(); });
+    std::sort(cl.begin(), cl.end(), [](const auto& x, const auto& y) { return x.eigenvalue.real() > y.eigenvalue.real(); });
     print_modes(cl);
   }
 
   const fs::path out = o.output;
-  vpp::write_gain_file(out, *boat, es, point.mode, m, lqr, q, r);
+  vpp::write_gain_file(out, *boat, es, point.mode, m, lqr, q, r, o.input_rates);
   std::cout << fmt::format("wrote {}\n", out.string());
   return 0;
 }

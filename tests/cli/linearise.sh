@@ -20,6 +20,14 @@ for key in "boat: moth" "dt: 0.05 s" "  - {name: heel, x0: 0, unit: rad}" "  - {
   grep -qF "$key" "$work/moth_lqr.yaml" || fail "gain file lacks [$key]"
 done
 [ "$(sed -n '/^k:/,/^#/p' "$work/moth_lqr.yaml" | grep -c '^  - \[')" -eq 3 ] || fail "K should have 3 rows"
+# Designed on the inputs' rates: K has a column per state and per input.
+out=$("$PASIM" linearise "$moth" --tws 12 --twa 90 --roll-by crew_y --trim flat=0.55 --trim crew_x=-0.35m \
+  --foiling-height 0.9 --states down,heel,pitch,heading,u,v,w,p,q,r --inputs crew_y,flat,rudder --input-rates \
+  --q heel=2deg,heading=5deg,crew_y=0.3m,flat=0.2,rudder=3deg --r crew_y=0.2m/s,flat=0.15/s,rudder=20deg/s \
+  --dt 0.05 -o "$work/moth_lqr_rates.yaml")
+[ "$(echo "$out" | sed -n '/^LQR at/,$p' | grep -c UNSTABLE)" -eq 0 ] || fail "rate design: closed loop unstable: $out"
+grep -qx "input_rates: true" "$work/moth_lqr_rates.yaml" || fail "no input_rates in the gain file"
+sed -n '/^k:/,/^#/p' "$work/moth_lqr_rates.yaml" | grep '^  - \[' | awk -F, '{ if (NF != 13) exit 1 }' || fail "K should have 13 columns"
 # The gain file drives the lqr autopilot: the scenario checks (the plugin reads and binds it).
 cat > "$work/lqr_scenario.yaml" <<YAML
 boat: $moth
@@ -38,6 +46,9 @@ expect_in "not stabilisable: the neutral mode z = 1+0i" "$err"
 err=$("$PASIM" linearise "$box" --tws 0 --twa 0 --balance surge,heave,pitch --trim throttle=60% --states u,r \
   --inputs throttle --q yaw=5deg --r throttle=0.1 -o "$work/x.yaml" 2>&1)
 expect_in "--q yaw=5deg: 'yaw' is not one of the --states (u, r)" "$err"
+err=$("$PASIM" linearise "$box" --tws 0 --twa 0 --balance surge,heave,pitch --trim throttle=60% --states u,r \
+  --inputs throttle --q throttle=0.1 --r throttle=0.1 -o "$work/x.yaml" 2>&1)
+expect_in "the inputs are states only with --input-rates" "$err"
 err=$("$PASIM" linearise "$box" --tws 0 --twa 0 --balance surge,heave,pitch --states u,roll_rate 2>&1)
 expect_in "unknown state 'roll_rate': one of north, east, down" "$err"
 err=$("$PASIM" linearise "$box" --tws 0 --twa 0 --balance surge,heave,pitch --inputs rudder 2>&1)

@@ -24,7 +24,7 @@ std::string message(const std::function<void()>& f) {
 
 TEST(ZeroOrderHold, TheDoubleIntegratorIsSampledExactly) {
   // x'' = u held over dt: Ad = [[1, dt], [0, 1]], Bd = [dt^2 / 2, dt] (Franklin, Powell &
-  // Workman, "Digital Control of Dynamic Systems", 3rd ed. 1998, sec. 4.3.3).
+  // Workman, "Digital Control of Dynamic Systems", 3rd ed. 1998, ch. 4).
   Eigen::MatrixXd a(2, 2), b(2, 1);
   a << 0, 1, 0, 0;
   b << 0, 1;
@@ -57,8 +57,8 @@ TEST(DiscreteLqr, TheScalarRiccatiEquationHasItsClosedFormRoot) {
 TEST(DiscreteLqr, TheSampledDoubleIntegratorTendsToTheContinuousOptimum) {
   // Continuous double integrator, Q = diag(q, 0), R = 1: K = [sqrt q, sqrt(2 sqrt q)]
   // and the closed-loop poles have omega_n = q^(1/4), zeta = 1/sqrt 2 (Bryson & Ho,
-  // "Applied Optimal Control", 1975, sec. 5.2; Anderson & Moore, "Optimal Control",
-  // 1990, ex. 3.3). Sampled at dt, the discrete optimum (Q and R scaled alike, which
+  // "Applied Optimal Control", 1975, ch. 5; Anderson & Moore, "Optimal Control",
+  // 1990). Sampled at dt, the discrete optimum (Q and R scaled alike, which
   // leaves K unchanged) is within O(dt) of it.
   Eigen::MatrixXd a(2, 2), b(2, 1), q = Eigen::MatrixXd::Zero(2, 2);
   a << 0, 1, 0, 0;

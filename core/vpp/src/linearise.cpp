@@ -179,7 +179,8 @@ LinearModel Linearisation::linearise(const OperatingPoint& point, const LinearMo
   m.a.resize(n, n);
   m.b.resize(n, p);
   // Central differences, h = eps^(1/3) max(|x|, typ) (Dennis & Schnabel sec. 5.6), with
-  // the step rounded so that x + h - x is exactly h (their algorithm A5.6.3 note).
+  // the step rounded so that (x + h) - x is exactly h: the quotient divides by the
+  // step actually taken.
   const auto step_for = [&](double value, double typical) {
     const double h = spec.relative_step * std::max(std::abs(value), typical);
     const volatile double t = value + h;
@@ -208,6 +209,19 @@ LinearModel Linearisation::linearise(const OperatingPoint& point, const LinearMo
   return m;
 }
 
+RateAugmented with_input_rates(const LinearModel& model) {
+  const Eigen::Index n = model.a.rows(), p = model.b.cols();
+  RateAugmented r;
+  r.a = Eigen::MatrixXd::Zero(n + p, n + p);
+  r.a.topLeftCorner(n, n) = model.a;
+  r.a.topRightCorner(n, p) = model.b;
+  r.b = Eigen::MatrixXd::Zero(n + p, p);
+  r.b.bottomRows(p) = Eigen::MatrixXd::Identity(p, p);
+  r.names = model.state_names;
+  r.names.insert(r.names.end(), model.inputs.begin(), model.inputs.end());
+  return r;
+}
+
 namespace {
 std::string yaml_row(const Eigen::MatrixXd& m, Eigen::Index row) {
   std::vector<std::string> v;
@@ -223,7 +237,7 @@ std::string complex_text(std::complex<double> z) {
 
 void write_gain_file(const std::filesystem::path& file, const host::BoatSpec& boat, const EquilibriumSpec& spec,
                      const std::string& mode, const LinearModel& model, const LqrResult& lqr, const Eigen::MatrixXd& q,
-                     const Eigen::MatrixXd& r) {
+                     const Eigen::MatrixXd& r, bool input_rates) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   std::ofstream f(file);
   if (!f) throw ConfigError(SourceLocation::in_file(file.string()), "cannot write the gain file");
@@ -233,6 +247,7 @@ void write_gain_file(const std::filesystem::path& file, const host::BoatSpec& bo
     << "# on the states below (angles wrapped), every dt, for the lqr autopilot. SI units.\n";
   f << fmt::format("boat: {}\nboat_mass: {:.6g} kg\n", boat.name, mass);
   f << fmt::format("tws: {:.10g} m/s\ntwa: {:.10g} rad\nmode: {}\ndt: {:.10g} s\n", spec.tws, spec.twa, mode, lqr.model.dt);
+  if (input_rates) f << "# u' = -K [x - x0; u - u0]: K's columns are the states, then the inputs\ninput_rates: true\n";
   f << "states:\n";
   for (Eigen::Index i = 0; i < model.x0.size(); ++i)
     f << fmt::format("  - {{name: {}, x0: {:.10g}, unit: {}}}\n", model.state_names[static_cast<std::size_t>(i)], model.x0[i],

@@ -75,6 +75,7 @@ void LqrAutopilot::read_gain_file(const std::filesystem::path& file) {
   boat_mass_ = mass.as_quantity(units::Dimension::mass());
   mass_where_ = mass.where();
   for (const char* info : {"tws", "twa", "mode", "q_diagonal", "r_diagonal", "closed_loop_z"}) r.optional(info);
+  if (const ConfigNode* rates = r.optional("input_rates")) input_rates_ = rates->as_bool();
   const ConfigNode& dt = r.required("dt");
   dt_ = dt.as_quantity(units::Dimension::time());
   dt_where_ = dt.where();
@@ -138,13 +139,14 @@ void LqrAutopilot::read_gain_file(const std::filesystem::path& file) {
   const auto rows = k.items().size();
   if (rows != inputs_.size())
     k.fail("K needs one row per input (" + std::to_string(inputs_.size()) + "), found " + std::to_string(rows));
-  k_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(states_.size()));
+  const std::size_t columns = states_.size() + (input_rates_ ? inputs_.size() : 0);
+  k_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
   for (std::size_t i = 0; i < rows; ++i) {
     const ConfigNode& row = k.items()[i];
     const std::vector<double> v = read_numbers(row);
-    if (v.size() != states_.size())
-      row.fail("each row of K needs one gain per state (" + std::to_string(states_.size()) + "), found " +
-               std::to_string(v.size()));
+    if (v.size() != columns)
+      row.fail("each row of K needs one gain per state" + std::string(input_rates_ ? " and per input" : "") + " (" +
+               std::to_string(columns) + "), found " + std::to_string(v.size()));
     for (std::size_t j = 0; j < v.size(); ++j) {
       if (!std::isfinite(v[j])) row.fail("gains must be finite");
       k_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v[j];
@@ -160,8 +162,10 @@ std::vector<std::string> LqrAutopilot::owned_adjustments() const {
 }
 
 void LqrAutopilot::bind(const BindingContext& context) {
+  indices_.clear();
   for (const auto& in : inputs_) {
     const std::size_t i = context.adjustment(in.name, in.where);
+    indices_.push_back(i);
     if (const auto d = context.adjustment_dimension(i); d && !(*d == in.dimension))
       throw ConfigError(in.where, "the gain file's input '" + in.name + "' is in " + units::si_symbol(in.dimension) +
                                       " but this boat's adjustment '" + in.name + "' is in " + units::si_symbol(*d) +
@@ -174,17 +178,25 @@ void LqrAutopilot::bind(const BindingContext& context) {
 }
 
 void LqrAutopilot::reset() {
+  start_.clear();
   step_ = 0;
   steps_per_update_ = 0;
   held_.clear();
 }
 
-std::vector<double> LqrAutopilot::law(const RigidBodyState& s) const {
-  Eigen::VectorXd dx(static_cast<Eigen::Index>(states_.size()));
+std::vector<double> LqrAutopilot::law(const RigidBodyState& s, std::span<const double> u_now) const {
+  const std::size_t n = states_.size();
+  Eigen::VectorXd dx(static_cast<Eigen::Index>(n + (input_rates_ ? inputs_.size() : 0)));
   for (std::size_t i = 0; i < states_.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(i);
     const double x = packed(s, states_[i]);
     dx[j] = is_angle(states_[i]) ? angle_difference(x, x0_[j]) : x - x0_[j];
+  }
+  if (input_rates_) {
+    for (std::size_t i = 0; i < inputs_.size(); ++i)
+      dx[static_cast<Eigen::Index>(n + i)] = (i < u_now.size() ? u_now[i] : inputs_[i].u0) - inputs_[i].u0;
+    const Eigen::VectorXd v = -k_ * dx;
+    return {v.data(), v.data() + v.size()};
   }
   const Eigen::VectorXd du = -k_ * dx;
   std::vector<double> u(inputs_.size());
@@ -203,7 +215,23 @@ void LqrAutopilot::control(const ControlInput& in, std::span<double> demands) {
                                        " s, which is not a multiple of the run's step " + std::to_string(in.dt) +
                                        " s: linearise again with --dt a multiple of the step");
   }
-  if (held_.empty() || step_ % steps_per_update_ == 0) held_ = law(in.state);
+  const bool update = held_.empty() || step_ % steps_per_update_ == 0;
+  if (input_rates_) {
+    // The rates held over dt from the adjustments' values now; the demand follows the
+    // ramp step by step (the host's own rate limit then applies to it).
+    if (update) {
+      start_.resize(inputs_.size());
+      for (std::size_t i = 0; i < inputs_.size(); ++i)
+        start_[i] = i < indices_.size() && indices_[i] < in.adjustments.values.size() ? in.adjustments[indices_[i]] : inputs_[i].u0;
+      held_ = law(in.state, start_);
+    }
+    const double elapsed = static_cast<double>(step_ % steps_per_update_ + 1) * in.dt;
+    for (std::size_t i = 0; i < demands.size() && i < held_.size(); ++i)
+      demands[i] = std::clamp(start_[i] + held_[i] * elapsed, inputs_[i].minimum, inputs_[i].maximum);
+    ++step_;
+    return;
+  }
+  if (update) held_ = law(in.state);
   ++step_;
   for (std::size_t i = 0; i < demands.size() && i < held_.size(); ++i) demands[i] = held_[i];
 }

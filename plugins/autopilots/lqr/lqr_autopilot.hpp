@@ -9,6 +9,12 @@
 // limits too). Angles (heel, pitch, heading) are differenced on the circle; the
 // heading reference may be moved (`heading:`) when the run's wind comes from another
 // direction than the equilibrium's (heading 0, wind from the TWA).
+//
+// A gain file with `input_rates: true` was designed with the adjustments as states and
+// their rates as inputs (`pasim linearise --input-rates`): every dt the rates
+//   v = -K [x - x0; u - u0]   (u the adjustments' values now)
+// are held, and each run step demands u + v (time since the update + step), the ramp
+// the design assumed.
 #pragma once
 
 #include <array>
@@ -40,8 +46,10 @@ class LqrAutopilot final : public Autopilot {
   void reset() override;
   void control(const ControlInput& input, std::span<double> demands) override;
 
-  // The demands for state `s` (before holding between control periods).
-  std::vector<double> law(const RigidBodyState& s) const;
+  // The demands for state `s` (before holding between control periods); with input
+  // rates, the rates v for the inputs' values `u`.
+  std::vector<double> law(const RigidBodyState& s, std::span<const double> u = {}) const;
+  bool input_rates() const noexcept { return input_rates_; }
   const Eigen::MatrixXd& gain() const noexcept { return k_; }
   const std::vector<int>& states() const noexcept { return states_; }
   const Eigen::VectorXd& x0() const noexcept { return x0_; }
@@ -56,6 +64,9 @@ class LqrAutopilot final : public Autopilot {
   Eigen::MatrixXd k_;
   double dt_ = 0.0, boat_mass_ = 0.0;
   std::string boat_;
+  bool input_rates_ = false;
+  std::vector<std::size_t> indices_;  // of the inputs among the boat's adjustments
+  std::vector<double> start_;         // input values at the last update (rate design)
   SourceLocation dt_where_, mass_where_;
   // Run state: steps since the last update, the held demands.
   long long steps_per_update_ = 0, step_ = 0;

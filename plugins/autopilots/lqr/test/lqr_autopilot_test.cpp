@@ -91,7 +91,9 @@ TEST(LqrAutopilot, TheDemandIsHeldForTheDesignPeriod) {
     s.attitude = Vec3(0.05 + 0.01 * k, 0.0, 0.0);
     lqr.control(ControlInput{0.01 * k, 0.01, s, env, AdjustmentValues{values}}, demands);
     if (k == 0) first = demands;
-    if (k < 5) EXPECT_DOUBLE_EQ(demands[0], first[0]) << k;
+    if (k < 5) {
+      EXPECT_DOUBLE_EQ(demands[0], first[0]) << k;
+    }
   }
   EXPECT_NEAR(demands[0], 0.8 + 4.0 * 0.05, 1e-12) << "updated at the 5th step from heel 0.10";
   // A run step that does not divide the period is refused at the gain file's dt.
@@ -152,4 +154,37 @@ TEST(LqrAutopilot, ABadGainFileIsRefusedAtItsLine) {
   EXPECT_NE(e.find("extra"), std::string::npos) << e;
   e = error_of([&] { f.make(gain_file, ", heading: 1 rad, gainz: 2"); });
   EXPECT_NE(e.find("gainz"), std::string::npos) << e;
+}
+
+TEST(LqrAutopilot, WithInputRatesTheDemandRampsAtTheHeldRate) {
+  // K on [heel, heading, crew_y - u0, rudder - u0]; the rates are held over dt and the
+  // demand is the adjustment's value at the update plus rate x elapsed time, step by step.
+  test::TempDir dir;
+  std::string text = gain_file;
+  text.replace(text.find("k:\n"), std::string::npos, "input_rates: true\nk:\n  - [-4.0, 0.0, 2.0, 0.0]\n  - [0.0, 2.0, 0.0, 1.0]\n");
+  auto lqr = Fixture{dir}.make(text);
+  lqr.bind(Binder{});
+  EXPECT_TRUE(lqr.input_rates());
+  EnvironmentSample env;
+  const std::vector<double> values{0.9, 0.01};  // crew 0.1 m outboard of u0, rudder at u0
+  std::vector<double> demands(2);
+  RigidBodyState s;
+  s.attitude = Vec3(0.10, 0.0, 0.0);  // 0.05 rad beyond x0
+  // crew rate = -(-4 * 0.05 + 2 * 0.1) = 0; rudder rate = 0.
+  lqr.control(ControlInput{0.0, 0.01, s, env, AdjustmentValues{values}}, demands);
+  EXPECT_NEAR(demands[0], 0.9, 1e-12);
+  s.attitude = Vec3(0.15, 0.0, 0.0);  // the update is held: still rate 0 at the 2nd step
+  lqr.control(ControlInput{0.01, 0.01, s, env, AdjustmentValues{values}}, demands);
+  EXPECT_NEAR(demands[0], 0.9, 1e-12);
+  lqr.reset();
+  // Now crew rate = -(-4 * 0.1 + 2 * 0.1) = 0.2 m/s: 0.9 + 0.2 * 0.01 k at step k.
+  for (int k = 1; k <= 5; ++k) {
+    lqr.control(ControlInput{0.01 * (k - 1), 0.01, s, env, AdjustmentValues{values}}, demands);
+    EXPECT_NEAR(demands[0], 0.9 + 0.2 * 0.01 * k, 1e-12) << k;
+  }
+  // A K without the input columns is refused.
+  std::string narrow = gain_file;
+  narrow.replace(narrow.find("k:\n"), 3, "input_rates: true\nk:\n");
+  const std::string e = error_of([&] { Fixture{dir}.make(narrow); });
+  EXPECT_NE(e.find("one gain per state and per input (4), found 2"), std::string::npos) << e;
 }

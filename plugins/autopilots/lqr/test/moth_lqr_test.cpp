@@ -34,8 +34,8 @@ struct Design {
   vpp::OperatingPoint x0;
   std::vector<std::string> adjustment_names;
   std::vector<vpp::Mode> open_loop;
-  vpp::LqrResult lqr;
-  std::string gain_text;
+  vpp::LqrResult lqr, lqr_rates;
+  std::string gain_text, gain_text_rates;
 };
 
 // pasim linearise boats/moth/moth.yaml --tws 12 --twa 90 --roll-by crew_y --trim flat=0.55
@@ -84,9 +84,27 @@ const Design& design() {
     const Eigen::MatrixXd r = Eigen::Vector3d(std::pow(0.2, -2), std::pow(0.1, -2), std::pow(3.0 * units::deg, -2)).asDiagonal();
     out.lqr = vpp::discrete_lqr(m.a, m.b, 0.05, q, r, m.state_names);
     const auto file = std::filesystem::temp_directory_path() / "pasim_tests" / "moth_lqr_gains.yaml";
+    const auto read = [&] {
+      std::ifstream in(file);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
     vpp::write_gain_file(file, lin.boat(), es, p.mode, m, out.lqr, q, r);
-    std::ifstream in(file);
-    out.gain_text.assign(std::istreambuf_iterator<char>(in), {});
+    out.gain_text = read();
+    // The rate design (--input-rates): the inputs as states, weighted 0.3 m, 0.2, 3 deg,
+    // their rates as inputs, weighted 0.2 m/s, 0.15 /s, 20 deg/s (below the limits 0.75
+    // m/s, 0.5 /s, 40 deg/s); states: heel 2 deg, heading 5 deg.
+    const vpp::RateAugmented ra = vpp::with_input_rates(m);
+    Eigen::VectorXd qa = Eigen::VectorXd::Zero(13);
+    qa[1] = std::pow(2.0 * units::deg, -2);
+    qa[3] = std::pow(5.0 * units::deg, -2);
+    qa[10] = std::pow(0.3, -2);
+    qa[11] = std::pow(0.2, -2);
+    qa[12] = std::pow(3.0 * units::deg, -2);
+    const Eigen::MatrixXd q_rates = qa.asDiagonal();
+    const Eigen::MatrixXd r_rates = Eigen::Vector3d(std::pow(0.2, -2), std::pow(0.15, -2), std::pow(20.0 * units::deg, -2)).asDiagonal();
+    out.lqr_rates = vpp::discrete_lqr(ra.a, ra.b, 0.05, q_rates, r_rates, ra.names);
+    vpp::write_gain_file(file, lin.boat(), es, p.mode, m, out.lqr_rates, q_rates, r_rates, true);
+    out.gain_text_rates = read();
     return out;
   }();
   return d;
@@ -111,6 +129,13 @@ std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path&
 struct MothRun {
   host::RunResult result;
   std::map<std::string, std::vector<double>> record;
+  // The fraction of steps in which the host's range or rate limit changed the demand.
+  double limited(const std::string& adjustment) const {
+    const auto& l = record.at("limited/" + adjustment);
+    double sum = 0.0;
+    for (double v : l) sum += v;
+    return sum / static_cast<double>(l.size());
+  }
   double largest_heel(double from = 0.0) const {
     double m = 0.0;
     const auto& t = record.at("time_s");
@@ -122,10 +147,11 @@ struct MothRun {
 };
 
 // The Moth from the equilibrium plus a heel offset and a roll rate, 12 kn from 90 deg.
-MothRun simulate(const std::string& name, bool controlled, double heel_deg, double p_deg_s, double duration) {
+MothRun simulate(const std::string& name, bool controlled, double heel_deg, double p_deg_s, double duration,
+                 bool rates = false) {
   const Design& d = design();
   test::TempDir dir;
-  dir.write("gains.yaml", d.gain_text);
+  dir.write("gains.yaml", rates ? d.gain_text_rates : d.gain_text);
   const RigidBodyState& s = d.x0.state;
   std::string adjustments;
   for (std::size_t i = 0; i < d.adjustment_names.size(); ++i)
@@ -197,5 +223,24 @@ TEST(MothLqr, TheRegulatorBringsTheMothBackFromAHeelOffsetAndARollRate) {
     EXPECT_LT(r.largest_heel(10.0), 0.1) << name;
     for (double z : r.record.at("down_m")) EXPECT_NEAR(z, height, 0.05) << name;
     std::printf("%s: largest |heel| %.2f deg, after 10 s %.4f deg\n", name, r.largest_heel(), r.largest_heel(10.0));
+  }
+}
+
+TEST(MothLqr, TheRateDesignRecoversFromLargerUpsetsWithinTheRateLimits) {
+  // Designed on the adjustments' rates, the regulator brings the Moth back from 15 deg
+  // to leeward and from a 60 deg/s roll kick to windward (largest heel 17.3 and 11.7 deg,
+  // measured) with the crew's and the flat's demands rate-limited in under 2 % of the
+  // samples (weighted at the rate limits themselves, the same design ends in a
+  // rate-limited limit cycle, limited in 42 % and 71 %; plugins/autopilots/lqr/README.md).
+  EXPECT_LT(design().lqr_rates.closed_loop.cwiseAbs().maxCoeff(), 1.0);
+  for (const auto& [name, heel, p] : {std::tuple{"moth_rates_leeward", -15.0, 0.0}, std::tuple{"moth_rates_kick", 0.0, 60.0}}) {
+    const MothRun r = simulate(name, true, heel, p, 20.0, true);
+    ASSERT_TRUE(r.result.summary.completed) << name << ": " << r.result.summary.stop_reason;
+    EXPECT_LT(r.largest_heel(), 20.0) << name;
+    EXPECT_LT(r.largest_heel(10.0), 0.1) << name;
+    EXPECT_LT(r.limited("crew_y"), 0.02) << name;
+    EXPECT_LT(r.limited("flat"), 0.02) << name;
+    std::printf("%s: largest |heel| %.2f deg, after 10 s %.4f deg; limited crew %.3f, flat %.3f\n", name, r.largest_heel(),
+                r.largest_heel(10.0), r.limited("crew_y"), r.limited("flat"));
   }
 }

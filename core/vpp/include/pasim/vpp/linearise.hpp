@@ -9,14 +9,15 @@
 // adjustments as the inputs, treated as direct inputs (in a run the host also
 // rate-limits them). The derivatives are central differences with steps scaled per
 // variable, h_i = eps^(1/3) max(|x_i|, typ_i) (Dennis & Schnabel, "Numerical Methods
-// for Unconstrained Optimization and Nonlinear Equations", SIAM 1996, sec. 5.6 and
-// algorithm A5.6.4; Nocedal & Wright, "Numerical Optimization", 2nd ed. 2006, eq. 8.9:
+// for Unconstrained Optimization and Nonlinear Equations", SIAM 1996, sec. 5.6;
+// Nocedal & Wright, "Numerical Optimization", 2nd ed. 2006, sec. 8.1:
 // the truncation error O(h^2) balances the rounding error O(eps/h) at h ~ eps^(1/3)).
 //
-// The states left out are held at the operating point. North, east and heading are
-// neutral (a steady sailing state is not an equilibrium in position, and nothing in a
-// steady wind depends on where the boat is); the residual f(x0, u0) of the kept
-// states says whether the operating point is an equilibrium in them.
+// The states left out are held at the operating point. North and east are neutral (a
+// steady sailing state is not an equilibrium in position, and nothing in a steady wind
+// depends on where the boat is); the heading is not (turning changes the apparent
+// wind). The residual f(x0, u0) of the kept states says whether the operating point is
+// an equilibrium in them.
 #pragma once
 
 #include <array>
@@ -138,13 +139,25 @@ class Linearisation {
   std::vector<double> held_;
 };
 
+// The model with the inputs as states and their rates as the inputs, for a design that
+// sees the adjustments' rate limits (weights on the rates):
+//   [dx; du]' = [[A, B], [0, 0]] [dx; du] + [0; I] v,   v = du'.
+// Its states are the model's followed by the inputs (named as the adjustments).
+struct RateAugmented {
+  Eigen::MatrixXd a, b;
+  std::vector<std::string> names;
+};
+RateAugmented with_input_rates(const LinearModel& model);
+
 struct LqrResult;
 
 // The gain file of the lqr autopilot (plugins/autopilots/lqr/README.md): the boat's
 // name and mass, the wind, the states with x0, the inputs with u0 and range, K (one row
 // per input), dt, and for reference the weights and the closed-loop z. SI throughout.
+// `input_rates`: K is for the rate-augmented model (columns: the states, then the
+// inputs; rows: the inputs' rates).
 void write_gain_file(const std::filesystem::path& file, const host::BoatSpec& boat, const EquilibriumSpec& spec,
                      const std::string& mode, const LinearModel& model, const LqrResult& lqr, const Eigen::MatrixXd& q,
-                     const Eigen::MatrixXd& r);
+                     const Eigen::MatrixXd& r, bool input_rates = false);
 
 }  // namespace pasim::vpp
