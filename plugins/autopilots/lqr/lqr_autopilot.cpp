@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <set>
 
 namespace pasim::plugins {
@@ -43,9 +44,32 @@ std::vector<double> read_numbers(const ConfigNode& node) {
 }
 }  // namespace
 
+namespace {
+ParameterSchema state_schema() {
+  ParameterSchema s;
+  s.text("name", "state: north, east, down, heel, pitch, heading, u, v, w, p, q or r");
+  s.text("x0", "its value at the operating point, with a unit of its dimension (`0.9 m`, `2 deg`; bare: SI)");
+  return s;
+}
+
+ParameterSchema input_schema() {
+  ParameterSchema s;
+  s.text("name", "the adjustment");
+  s.text("u0", "its value at the operating point, with a unit of its dimension (`1.3 m`, `-1 deg`; bare: SI)");
+  s.vector("gains", "1", "its row of K, SI: one gain per state (and per input, with input_rates)");
+  return s;
+}
+}  // namespace
+
 ParameterSchema LqrAutopilot::schema() {
   ParameterSchema s;
-  s.path("gains", "gain file written by `pasim linearise ... --q --r -o FILE.yaml` (states, inputs, x0, u0, K, dt)");
+  s.path("gains", "gain file written by `pasim linearise ... --q --r -o FILE.yaml` (states, inputs, x0, u0, K, dt); "
+                  "or give states, inputs and dt here").with_default(std::string());
+  s.records("states", state_schema(), "inline instead of a gain file: the states and x0").with_default(ParameterRecords{});
+  s.records("inputs", input_schema(), "inline instead of a gain file: the inputs, u0 and their rows of K")
+      .with_default(ParameterRecords{});
+  s.real("dt", "s", "inline: the control period the gains were designed for").above(0.0).with_default(0.0);
+  s.boolean("input_rates", "inline: the gains are for the rate design (rows give input rates)").with_default(false);
   s.real("heading", "rad", "heading the regulator holds, when the gain file's states include the heading (its x0 is "
                            "heading 0 with the wind from the TWA: give the run's wind direction minus the TWA)")
       .with_default(std::numeric_limits<double>::quiet_NaN());
@@ -53,7 +77,14 @@ ParameterSchema LqrAutopilot::schema() {
 }
 
 LqrAutopilot::LqrAutopilot(const Parameters& p) {
-  read_gain_file(p.path("gains"));
+  const bool inline_law = p.given("states") || p.given("inputs") || p.given("dt") || p.given("input_rates");
+  if (p.given("gains") == inline_law)
+    p.fail(inline_law ? "gains" : "states",
+           "give either a gain file (gains: FILE.yaml) or the law inline (states, inputs, dt), not both nor neither");
+  if (inline_law)
+    read_inline(p);
+  else
+    read_gain_file(p.path("gains"));
   const double heading = p.real("heading");
   if (p.given("heading")) {
     const auto it = std::find(states_.begin(), states_.end(), 5);
@@ -65,6 +96,55 @@ LqrAutopilot::LqrAutopilot(const Parameters& p) {
       }() + ")");
     x0_[it - states_.begin()] = heading;
   }
+}
+
+void LqrAutopilot::read_inline(const Parameters& p) {
+  if (!p.given("dt")) p.fail("dt", "give the control period the gains were designed for");
+  dt_ = p.real("dt");
+  dt_where_ = p.where("dt");
+  input_rates_ = p.flag("input_rates");
+  std::vector<double> x0;
+  std::set<int> seen;
+  for (const Parameters& e : p.records("states")) {
+    const std::string n = e.text("name");
+    const auto it = std::find_if(state_names.begin(), state_names.end(), [&](const char* s) { return n == s; });
+    if (it == state_names.end())
+      e.fail("name", "unknown state '" + n + "': one of north, east, down, heel, pitch, heading, u, v, w, p, q, r");
+    const int index = static_cast<int>(it - state_names.begin());
+    if (!seen.insert(index).second) e.fail("name", "state '" + n + "' listed twice");
+    states_.push_back(index);
+    try {
+      x0.push_back(units::parse_quantity(e.text("x0"), state_dimension(index)));
+    } catch (const units::UnitError& x) {
+      e.fail("x0", x.what());
+    }
+  }
+  if (states_.empty()) p.fail("states", "give at least one state");
+  x0_ = Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size()));
+  const ParameterRecords& inputs = p.records("inputs");
+  if (inputs.empty()) p.fail("inputs", "give at least one input");
+  const std::size_t columns = states_.size() + (input_rates_ ? inputs.size() : 0);
+  k_.resize(static_cast<Eigen::Index>(inputs.size()), static_cast<Eigen::Index>(columns));
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const Parameters& e = inputs[i];
+    Input in;
+    in.name = e.text("name");
+    in.where = e.where("name");
+    if (!names.insert(in.name).second) e.fail("name", "input '" + in.name + "' listed twice");
+    // u0's unit is checked against the adjustment when the run binds it.
+    in.u0_text = e.text("u0");
+    in.u0_where = e.where("u0");
+    in.minimum = -std::numeric_limits<double>::infinity();  // the host clamps to the boat's range
+    in.maximum = std::numeric_limits<double>::infinity();
+    const std::vector<double>& g = e.vector("gains");
+    if (g.size() != columns)
+      e.fail("gains", "needs one gain per state" + std::string(input_rates_ ? " and per input" : "") + " (" +
+                          std::to_string(columns) + "), found " + std::to_string(g.size()));
+    for (std::size_t j = 0; j < g.size(); ++j) k_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = g[j];
+    inputs_.push_back(std::move(in));
+  }
+  boat_mass_ = 0.0;  // not checked inline
 }
 
 void LqrAutopilot::read_gain_file(const std::filesystem::path& file) {
@@ -163,16 +243,26 @@ std::vector<std::string> LqrAutopilot::owned_adjustments() const {
 
 void LqrAutopilot::bind(const BindingContext& context) {
   indices_.clear();
-  for (const auto& in : inputs_) {
+  for (auto& in : inputs_) {
     const std::size_t i = context.adjustment(in.name, in.where);
     indices_.push_back(i);
+    if (!in.u0_text.empty()) {  // inline: u0 in the adjustment's dimension
+      const auto d = context.adjustment_dimension(i);
+      try {
+        in.u0 = units::parse_quantity(in.u0_text, d ? *d : units::Dimension::none());
+      } catch (const units::UnitError& x) {
+        throw ConfigError(in.u0_where, std::string("u0 of '") + in.name + "': " + x.what());
+      }
+      in.dimension = d ? *d : units::Dimension::none();
+      continue;
+    }
     if (const auto d = context.adjustment_dimension(i); d && !(*d == in.dimension))
       throw ConfigError(in.where, "the gain file's input '" + in.name + "' is in " + units::si_symbol(in.dimension) +
                                       " but this boat's adjustment '" + in.name + "' is in " + units::si_symbol(*d) +
                                       ": the gains were computed for another boat");
   }
   const double mass = context.initial_mass().mass;
-  if (std::abs(mass - boat_mass_) > 0.01 * boat_mass_)
+  if (boat_mass_ > 0.0 && std::abs(mass - boat_mass_) > 0.01 * boat_mass_)
     throw ConfigError(mass_where_, "the gains were computed for boat '" + boat_ + "' of " + std::to_string(boat_mass_) +
                                        " kg; this boat has " + std::to_string(mass) + " kg");
 }

@@ -37,6 +37,8 @@ class LqrAutopilot final : public Autopilot {
     double u0 = 0.0, minimum = 0.0, maximum = 0.0;  // SI
     units::Dimension dimension;
     SourceLocation where;
+    std::string u0_text;  // inline parameters: parsed at bind, in the adjustment's dimension
+    SourceLocation u0_where;
   };
 
   static ParameterSchema schema();
@@ -58,6 +60,7 @@ class LqrAutopilot final : public Autopilot {
 
  private:
   void read_gain_file(const std::filesystem::path& file);
+  void read_inline(const Parameters& parameters);
   std::vector<int> states_;
   Eigen::VectorXd x0_;
   std::vector<Input> inputs_;

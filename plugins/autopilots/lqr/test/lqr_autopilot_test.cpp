@@ -188,3 +188,42 @@ TEST(LqrAutopilot, WithInputRatesTheDemandRampsAtTheHeldRate) {
   const std::string e = error_of([&] { Fixture{dir}.make(narrow); });
   EXPECT_NE(e.find("one gain per state and per input (4), found 2"), std::string::npos) << e;
 }
+
+TEST(LqrAutopilot, TheLawCanBeGivenInline) {
+  // The same law as the gain file above, written in the scenario.
+  test::TempDir dir;
+  static const auto schema = plugins::LqrAutopilot::schema();
+  static ConfigNode root;
+  root = load_config_text(
+      "parameters:\n  dt: 0.05 s\n  states: [{name: heel, x0: 0.05 rad}, {name: heading, x0: 0 deg}]\n"
+      "  inputs:\n    - {name: crew_y, u0: 80 cm, gains: [-4.0, 0.0]}\n    - {name: rudder, u0: 0.01 rad, gains: [0.0, 2.0]}\n",
+      dir.path() / "scenario.yaml");
+  plugins::LqrAutopilot lqr(schema.decode(root.find("parameters"), root.where()));
+  lqr.bind(Binder{});
+  RigidBodyState s;
+  s.attitude = Vec3(0.10, 0.0, 0.02);
+  const auto u = lqr.law(s);
+  EXPECT_NEAR(u[0], 0.8 + 4.0 * 0.05, 1e-12);
+  EXPECT_NEAR(u[1], 0.01 - 2.0 * 0.02, 1e-12);
+  EXPECT_DOUBLE_EQ(lqr.period(), 0.05);
+  // u0 in the wrong dimension is refused at its line when bound; gains of the wrong
+  // length, both a file and inline values, and neither, when read.
+  root = load_config_text("parameters:\n  dt: 0.05 s\n  states: [{name: heel, x0: 0}]\n"
+                          "  inputs:\n    - {name: crew_y, u0: 3 deg, gains: [1.0]}\n",
+                          dir.path() / "scenario.yaml");
+  plugins::LqrAutopilot wrong_unit(schema.decode(root.find("parameters"), root.where()));
+  const std::string e = error_of([&] { wrong_unit.bind(Binder{}); });
+  EXPECT_NE(e.find("scenario.yaml:5"), std::string::npos) << e;
+  EXPECT_NE(e.find("u0 of 'crew_y'"), std::string::npos) << e;
+  const auto make = [&](const std::string& text) {
+    root = load_config_text(text, dir.path() / "scenario.yaml");
+    plugins::LqrAutopilot l(schema.decode(root.find("parameters"), root.where()));
+  };
+  EXPECT_NE(error_of([&] { make("parameters:\n  dt: 0.05 s\n  states: [{name: heel, x0: 0}]\n  inputs: [{name: crew_y, u0: 0, gains: [1, 2]}]\n"); })
+                .find("one gain per state (1), found 2"),
+            std::string::npos);
+  dir.write("gains.yaml", gain_file);
+  EXPECT_NE(error_of([&] { make("parameters:\n  gains: gains.yaml\n  dt: 0.05 s\n"); }).find("not both nor neither"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { make("parameters: {}\n"); }).find("not both nor neither"), std::string::npos);
+}
