@@ -11,5 +11,7 @@ out=$(PASIM_PLUGIN_PATH="$work/myplugins" "$work/prefix/bin/pasim" plugins --des
 expect_in "constant_heeling_moment (force plugin, version 1.0)" "$out"
 expect_in "moment (real, N*m)  required" "$out"
 # The installed pasim finds its own plugins too.
-"$work/prefix/bin/pasim" plugins | grep -q "box_hull" || fail "installed pasim does not find its plugins"
+# (captured first: with pipefail, grep -q quitting early would fail pasim on SIGPIPE)
+listing=$("$work/prefix/bin/pasim" plugins)
+expect_in "box_hull" "$listing"
 echo "ok"

@@ -15,7 +15,7 @@ err=$("$PASIM" plugins --describe nothing_like_it 2>&1)
 set -e
 expect_in "no plugin named 'nothing_like_it'" "$err"
 expect_in "plugin API 2" "$("$PASIM" version)"
-for sub in run check plugins vpp version; do
-  "$PASIM" "$sub" --help | grep -q "Usage" || fail "$sub --help"
+for sub in run check plugins vpp linearise version; do
+  expect_in "Usage" "$("$PASIM" "$sub" --help)"
 done
 echo "ok"

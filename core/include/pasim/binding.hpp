@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "pasim/error.hpp"
 #include "pasim/state.hpp"
@@ -43,6 +44,12 @@ class BOOST_SYMBOL_VISIBLE BindingContext {
   // The physical dimension of adjustment `index` (angle, length, none...), so a
   // controller can check the units it was given; nullopt when the context cannot tell.
   virtual std::optional<units::Dimension> adjustment_dimension(std::size_t index) const {
+    (void)index;
+    return std::nullopt;
+  }
+  // The range (minimum, maximum; SI) of adjustment `index` in the boat file, which the
+  // host holds every demand within; nullopt when the context cannot tell.
+  virtual std::optional<std::pair<double, double>> adjustment_range(std::size_t index) const {
     (void)index;
     return std::nullopt;
   }

@@ -59,6 +59,10 @@ Vec6 generalised_momentum(const InertiaModel& inertia, const RigidBodyState& s) 
 }
 
 Vec6 body_accelerations(const InertiaModel& inertia, const RigidBodyState& s, const Wrench& w, const FreeDofs& free) {
+  return solve_free(mass_matrix(inertia), generalised_force(inertia, s, w), free);
+}
+
+Vec6 generalised_force(const InertiaModel& inertia, const RigidBodyState& s, const Wrench& w) {
   const MassProperties& mp = inertia.mass;
   const double m = mp.mass;
   const Vec3& r = mp.centre_of_gravity;
@@ -83,7 +87,7 @@ Vec6 body_accelerations(const InertiaModel& inertia, const RigidBodyState& s, co
     rhs.head<3>() -= om.cross(p.head<3>());
     rhs.tail<3>() -= v.cross(p.head<3>()) + om.cross(p.tail<3>());
   }
-  return solve_free(mass_matrix(inertia), rhs, free);
+  return rhs;
 }
 
 Vec6 momentum_preserving_jump(const InertiaModel& inertia, const Vec6& delta_relative, const FreeDofs& free) {

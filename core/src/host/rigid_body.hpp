@@ -49,6 +49,10 @@ Vec6 generalised_momentum(const InertiaModel& inertia, const RigidBodyState& sta
 // The momentum of the relative motion alone, (sum m_i r_i'; sum m_i r_i x r_i').
 Vec6 relative_momentum(std::span<const MovingMass> moving);
 
+// The generalised force that accelerates the body (M nu' = it): the wrench less the
+// velocity-dependent inertial terms (rigid-body, moving-part and added-mass Coriolis
+// and centripetal terms; the Munk moment). Zero at a steady state.
+Vec6 generalised_force(const InertiaModel& inertia, const RigidBodyState& state, const Wrench& wrench);
 // Body accelerations (u', v', w', p', q', r').
 Vec6 body_accelerations(const InertiaModel& inertia, const RigidBodyState& state, const Wrench& wrench,
                         const FreeDofs& free);

@@ -71,6 +71,18 @@ std::unique_ptr<ScenarioSpec> load_scenario(const std::filesystem::path& file) {
       if (const ConfigNode* n = e.optional("rudder")) seed.rudder = n->as_string();
       if (const ConfigNode* n = e.optional("speed")) seed.speed = n->as_quantity(Dimension::length() / Dimension::time());
       if (const ConfigNode* n = e.optional("sinkage")) seed.sinkage = n->as_quantity(Dimension::length());
+      if (const ConfigNode* n = e.optional("roll_by")) {
+        for (const auto& item : n->items()) {
+          const std::string adjustment = item.as_string();
+          if (s->boat->adjustment_index(adjustment) >= s->boat->adjustments.size())
+            item.fail("initial.equilibrium.roll_by: the boat has no adjustment '" + adjustment + "'");
+          seed.roll_by.push_back(adjustment);
+        }
+        if (seed.roll_by.empty() || seed.roll_by.size() > 2)
+          n->fail("initial.equilibrium.roll_by: one or two adjustments, the crew's and then the sail's depower "
+                  "(e.g. [crew_y, flat])");
+      }
+      if (const ConfigNode* n = e.optional("heel")) seed.heel = n->as_quantity(Dimension::angle());
       e.finish();
       if (i.optional("velocity") || i.optional("attitude") || i.optional("position"))
         eq->fail("initial.equilibrium sets the position, attitude (heading 0) and velocity: give either it or them");

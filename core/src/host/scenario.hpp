@@ -49,6 +49,10 @@ struct EquilibriumSeed {
   std::string rudder;
   double speed = 1.0;    // m/s, starting guess
   double sinkage = 0.0;  // m, starting guess (negative: foiling height)
+  // Roll free: the adjustments that balance it at the held `heel` (the crew, then the
+  // sail's depower; docs/vpp.md); empty: the heel itself is solved.
+  std::vector<std::string> roll_by;
+  double heel = 0.0;  // rad
   SourceLocation where;
 };
 

@@ -84,6 +84,10 @@ class Simulation::Binder final : public BindingContext {
     if (index >= boat_.adjustments.size()) return std::nullopt;
     return boat_.adjustments[index].dimension;
   }
+  std::optional<std::pair<double, double>> adjustment_range(std::size_t index) const override {
+    if (index >= boat_.adjustments.size()) return std::nullopt;
+    return std::pair{boat_.adjustments[index].minimum, boat_.adjustments[index].maximum};
+  }
 
  private:
   const BoatSpec& boat_;
@@ -267,6 +271,38 @@ Wrench Simulation::total_wrench(double time, const RigidBodyState& state, bool r
   return total;
 }
 
+BalanceProbe::Balance Simulation::probe_balance(double time, const RigidBodyState& state,
+                                                std::span<const double> adjustments) {
+  if (adjustments.size() != adjustments_.size())
+    throw std::invalid_argument("BalanceProbe::at: one value per adjustment");
+  probe_adjustments_ = adjustments_;
+  probe_signals_ = signals_;
+  const MassProperties run_mass = inertia_.mass;
+  std::copy(adjustments.begin(), adjustments.end(), adjustments_.begin());
+  inertia_.mass = combine(scenario_.boat->parts, adjustments_);
+  const Vec6 net = generalised_force(inertia_, state, total_wrench(time, state, false));
+  BalanceProbe::Balance b{Wrench{net.head<3>(), net.tail<3>()}, inertia_.mass};
+  adjustments_ = probe_adjustments_;
+  signals_ = probe_signals_;
+  inertia_.mass = run_mass;
+  return b;
+}
+
+// The probe given to the controllers at one accepted state.
+class Simulation::Probe final : public BalanceProbe {
+ public:
+  Probe(Simulation& simulation, double time, const RigidBodyState& state)
+      : simulation_(simulation), time_(time), state_(state) {}
+  Balance at(std::span<const double> adjustments) const override {
+    return simulation_.probe_balance(time_, state_, adjustments);
+  }
+
+ private:
+  Simulation& simulation_;
+  double time_;
+  const RigidBodyState& state_;
+};
+
 void Simulation::derivative(double time, const Eigen::VectorXd& x, Eigen::VectorXd& x_dot) {
   update_configuration(time);
   const RigidBodyState state = unpack(x);
@@ -376,8 +412,9 @@ RunResult Simulation::run(const RunOptions& options) {
     time = static_cast<double>(k) * dt;
     // Controllers see the accepted state.
     const EnvironmentSample at_boat = field_->at(state.position_ned, time);
+    const Probe probe(*this, time, state);
     for (auto& c : controllers_) {
-      c.autopilot->control(ControlInput{time, dt, state, at_boat, AdjustmentValues{adjustments_}}, c.demands);
+      c.autopilot->control(ControlInput{time, dt, state, at_boat, AdjustmentValues{adjustments_}, &probe}, c.demands);
       for (std::size_t j = 0; j < c.owned.size(); ++j) demands_[c.owned[j]] = c.demands[j];
     }
     const bool rates_changed = plan_adjustments(time, dt);

@@ -84,6 +84,10 @@ class Simulation final : private OdeSystem {
   void order_elements();
   // Why the state x is not physical (not finite, beyond max_speed or max_rate), or empty.
   std::string divergence(const Eigen::VectorXd& x) const;
+  // BalanceProbe::at for the controllers: the wrench at `state` with trial adjustments,
+  // the run's adjustments, mass model and signals restored afterwards.
+  BalanceProbe::Balance probe_balance(double time, const RigidBodyState& state, std::span<const double> adjustments);
+  class Probe;
 
   const ScenarioSpec& scenario_;
   InertiaModel inertia_;
@@ -102,6 +106,7 @@ class Simulation final : private OdeSystem {
   std::vector<Output> outputs_;
   std::vector<Channel> channels_;
   std::vector<double> row_;
+  std::vector<double> probe_adjustments_, probe_signals_;  // saved while a controller probes
 };
 
 }  // namespace pasim::host

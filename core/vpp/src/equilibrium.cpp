@@ -160,22 +160,45 @@ EquilibriumResult Equilibrium::solve(const EquilibriumGuess& guess) {
   }
   EquilibriumGuess g = guess;
   g.depower_trim = has_depower_ ? depower_held_ : std::numeric_limits<double>::quiet_NaN();  // full power
+  held_roll_solution_.reset();
   const EquilibriumResult r = solve_staged(g, dofs);
   if (!depowering || (r.converged && inside(roll_index_, r.solution.roll_trim))) return r;
   // The crew cannot hold the boat at the held heel: hiked to the end of its range (the
   // end the solution asked for, or the start's side of the middle when it found none),
-  // the sail depowers. The depowered branch lies below full power: from the guess's
-  // depower when it was depowered, else a little below full power, which keeps the
-  // difference-quotient Jacobian off the adjustment's end, where a model that clamps
-  // it (the sail's flat at 1) has no derivative.
-  EquilibriumGuess d = r.converged ? r.solution : g;
-  d.roll_trim = hiked(r.converged ? r.solution.roll_trim : g.roll_trim);
+  // the sail depowers. Starts, below full power (which also keeps the difference-
+  // quotient Jacobian off the adjustment's end, where a model that clamps it, the
+  // sail's flat at 1, has no derivative):
+  // - the guess's own depower when it was depowered (a warm start);
+  // - with the crew's solution beyond the range, the state it found with the power cut
+  //   by the ratio of the crew's arms (the heeling moment about proportional to the
+  //   power, the righting one to the crew's y);
   const auto& depower = scenario_->boat->adjustments[depower_index_];
-  d.depower_trim = std::max(depower.minimum, depower_held_ - 0.05 * (depower.maximum - depower.minimum));
-  if (guess.depower_trim < d.depower_trim) d.depower_trim = std::max(depower.minimum, guess.depower_trim);
-  EquilibriumResult depowered = solve_depowered(d, dofs);
-  depowered.solver.iterations += r.solver.iterations;
-  return depowered.converged ? depowered : r;
+  const double span = depower.maximum - depower.minimum;
+  const double end = hiked(r.converged ? r.solution.roll_trim : g.roll_trim);
+  std::vector<EquilibriumGuess> starts;
+  if (r.converged && std::abs(r.solution.roll_trim) > std::abs(end)) {
+    EquilibriumGuess d = r.solution;
+    d.depower_trim = depower.minimum + (depower_held_ - depower.minimum) * std::abs(end / r.solution.roll_trim);
+    starts.push_back(d);
+  }
+  // - the state balanced with the crew held where the guess put it (the staged solve's
+  //   first stage), and the guess's own state; both a little below full power.
+  for (const EquilibriumGuess& from : {held_roll_solution_.value_or(g), g}) {
+    EquilibriumGuess d = from;
+    d.depower_trim = std::max(depower.minimum, depower_held_ - 0.05 * span);
+    if (guess.depower_trim < d.depower_trim) d.depower_trim = std::max(depower.minimum, guess.depower_trim);
+    starts.push_back(d);
+    if (!held_roll_solution_) break;
+  }
+  long iterations = r.solver.iterations;
+  for (EquilibriumGuess& start : starts) {
+    start.roll_trim = end;
+    EquilibriumResult depowered = solve_depowered(start, dofs);
+    iterations += depowered.solver.iterations;
+    depowered.solver.iterations = iterations;
+    if (depowered.converged) return depowered;
+  }
+  return r;
 }
 
 EquilibriumResult Equilibrium::solve_depowered(const EquilibriumGuess& guess, const std::vector<int>& dofs) {
@@ -197,6 +220,7 @@ EquilibriumResult Equilibrium::solve_staged(const EquilibriumGuess& guess, const
     if (k != roll) without_roll.push_back(k);
   const EquilibriumResult staged = solve(guess, without_roll);
   if (!staged.converged) return r;
+  held_roll_solution_ = staged.solution;
   EquilibriumResult full = solve(staged.solution, dofs);
   full.solver.iterations += staged.solver.iterations;
   return full.converged ? full : r;

@@ -121,9 +121,19 @@ std::vector<PolarPoint> compute_polar(const PolarSpec& spec, host::PluginHost& h
         if (warm.count(mode)) starts.push_back(warm[mode]);
         if (column[a]) starts.push_back(column[a]->solution);
         EquilibriumGuess cold = start(foiling, tws, spec.foiling_height);
-        // A cold start puts the crew where the boat file (or --trim) has it.
+        // A cold start puts the crew where the boat file (or --trim) has it, and then
+        // hiked most of the way out to either side (which side holds the boat up is the
+        // boat's: the roll adjustment's sign is not known here), when the branch has no
+        // warm start.
         if (!spec.roll_adjustment.empty()) cold.roll_trim = equilibrium.trim(spec.roll_adjustment);
         starts.push_back(cold);
+        if (!spec.roll_adjustment.empty() && starts.size() == 1) {
+          const auto [low, high] = equilibrium.trim_range(spec.roll_adjustment);
+          for (const double end : {high, low}) {
+            cold.roll_trim = end - 0.15 * (end - 0.5 * (low + high));
+            starts.push_back(cold);
+          }
+        }
         std::optional<PolarPoint> best_here;
         const auto consider = [&](const EquilibriumGuess& guess) {
           PolarPoint p = solve_point(equilibrium, spec, mode, guess);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,7 @@ class Equilibrium {
   bool has_rudder_ = false, has_roll_adjustment_ = false, has_depower_ = false;
   bool roll_by_depower_ = false;  // in the current solve, the depower is the roll unknown
   double depower_held_ = 0.0;     // the depower adjustment's trim (full power for this point)
+  std::optional<EquilibriumGuess> held_roll_solution_;  // a staged solve's first stage, this solve
 };
 
 }  // namespace pasim::vpp
