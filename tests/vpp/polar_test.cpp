@@ -2,6 +2,7 @@
 // and the sail depowering once the crew is hiked out.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include "pasim/vpp/equilibrium.hpp"
 #include "pasim/vpp/polar.hpp"
 #include "pasim/vpp/trim_optimiser.hpp"
+#include "temp_files.hpp"
 
 using namespace pasim;
 using namespace pasim::vpp;
@@ -188,4 +190,34 @@ TEST(TrimOptimiser, ChoosesTheWindwardHeelWithinItsLimit) {
   free.depower_adjustment.clear();
   Equilibrium unheld(p.boat, plugins, free);
   EXPECT_THROW(unheld.trim_range(held_heel_trim), ConfigError);
+}
+
+TEST(MothPolar, UnreachablePointsAreReportedNotHidden) {
+  // Head to wind (TWA 0) no sail drives the Moth; the test box with no thrust has only
+  // the trivial state at rest, outside the sailing envelope. Both are in the polar,
+  // flagged as not converged with the reason.
+  host::PluginHost plugins({PASIM_BUILD_PLUGIN_DIR});
+  const auto moth = compute_polar(moth_polar({10}, {0, 90}), plugins);
+  ASSERT_EQ(moth.size(), 2u);
+  EXPECT_FALSE(moth[0].result.converged);
+  EXPECT_FALSE(moth[0].result.solver.message.empty());
+  EXPECT_TRUE(moth[1].result.converged && moth[1].result.within_ranges);
+  PolarSpec box;
+  box.boat = source_dir / "boats/test_box/test_box.yaml";
+  box.tws = {0.0};
+  box.twa = {0.0};
+  box.balances = {true, false, true, false, true, false};
+  box.trims = {{"throttle", 0.0}};
+  const auto still = compute_polar(box, plugins);
+  ASSERT_EQ(still.size(), 1u);
+  EXPECT_FALSE(still[0].result.converged);
+  EXPECT_NE(still[0].result.solver.message.find("left the sailing envelope"), std::string::npos)
+      << still[0].result.solver.message;
+  test::TempDir dir;
+  write_polar_csv(still, dir.path() / "box.csv");
+  std::ifstream csv(dir.path() / "box.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_NE(row.find(",0,1,"), std::string::npos) << row;  // converged 0, within_ranges 1
 }
