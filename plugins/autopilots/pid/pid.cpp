@@ -56,8 +56,11 @@ ParameterSchema loop_schema() {
                               "; empty: the adjustment's value when the run starts")
       .with_default(std::string());
   s.text("output_min", std::string("lower limit of the demand, in the adjustment's unit") + quantity_doc +
-                           " (the host does not tell controllers the adjustment's range: give it)");
-  s.text("output_max", std::string("upper limit of the demand, in the adjustment's unit") + quantity_doc);
+                           "; empty: the adjustment's range in the boat file")
+      .with_default(std::string());
+  s.text("output_max", std::string("upper limit of the demand, in the adjustment's unit") + quantity_doc +
+                           "; empty: the adjustment's range")
+      .with_default(std::string());
   s.real("derivative_filter_n", "1", "N of the derivative filter, T_f = Td / N = kd / (kp N)").above(0.0).with_default(10.0);
   s.real("derivative_filter_time", "s", "T_f of the derivative filter, instead of N when given (0: unfiltered)")
       .at_least(0.0)
@@ -148,13 +151,19 @@ Pid::Pid(const Parameters& p) {
     }
 
     if (e.given("output_offset") && !e.text("output_offset").empty()) l.offset = quantity(e, "output_offset");
-    l.output_min = quantity(e, "output_min");
-    l.output_max = quantity(e, "output_max");
-    if (!(l.output_min.value < l.output_max.value)) e.fail("output_max", "output_max must be above output_min");
-
+    // Limits: as given, or (empty) the adjustment's range, which bind() reads.
     control::PidSettings settings;
-    settings.output_min = l.output_min.value;
-    settings.output_max = l.output_max.value;
+    if (!e.text("output_min").empty()) {
+      l.output_min = quantity(e, "output_min");
+      settings.output_min = l.output_min->value;
+    }
+    if (!e.text("output_max").empty()) {
+      l.output_max = quantity(e, "output_max");
+      settings.output_max = l.output_max->value;
+    }
+    if (l.output_min && l.output_max && !(l.output_min->value < l.output_max->value))
+      e.fail("output_max", "output_max must be above output_min");
+    l.limits_where = e.where("output_max");
     settings.circular = measured.circular;
     if (e.given("derivative_filter_time")) {
       settings.filter_n = 0.0;
@@ -190,6 +199,16 @@ std::vector<std::string> Pid::owned_adjustments() const {
 void Pid::bind(const BindingContext& context) {
   for (Loop& l : loops_) {
     l.index = context.adjustment(l.adjustment, l.adjustment_where);
+    if (!l.output_min || !l.output_max) {
+      const auto range = context.adjustment_range(l.index);
+      if (!range)
+        throw ConfigError(l.limits_where, "the host gives no range for '" + l.adjustment + "': give output_min and output_max");
+      auto& settings = l.law.settings();
+      if (!l.output_min) settings.output_min = range->first;
+      if (!l.output_max) settings.output_max = range->second;
+      if (!(settings.output_min < settings.output_max))
+        throw ConfigError(l.limits_where, "the loop on '" + l.adjustment + "': output limits outside the adjustment's range");
+    }
     const auto du = context.adjustment_dimension(l.index);
     if (!du) continue;  // the context cannot tell: SI values as given
     // Gains carry the adjustment's unit per unit of the measured quantity (per second
@@ -201,8 +220,8 @@ void Pid::bind(const BindingContext& context) {
       control::check_dimension(g.ki, *du / (dy * t), "ki" + of);
       control::check_dimension(g.kd, *du * t / dy, "kd" + of);
     }
-    control::check_dimension(l.output_min, *du, "output_min" + of);
-    control::check_dimension(l.output_max, *du, "output_max" + of);
+    if (l.output_min) control::check_dimension(*l.output_min, *du, "output_min" + of);
+    if (l.output_max) control::check_dimension(*l.output_max, *du, "output_max" + of);
     if (l.offset) control::check_dimension(*l.offset, *du, "output_offset" + of);
   }
 }

@@ -53,7 +53,8 @@ class Pid final : public Autopilot {
     std::vector<double> at, kp, ki, kd;  // SI, signed, for held_linear
     double sign = 1.0;
     std::optional<control::TextQuantity> offset;
-    control::TextQuantity output_min, output_max;
+    std::optional<control::TextQuantity> output_min, output_max;  // none: the adjustment's range
+    SourceLocation limits_where;
     control::PidLaw law;
   };
   std::vector<Loop> loops_;

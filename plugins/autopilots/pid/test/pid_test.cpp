@@ -33,7 +33,14 @@ class Binder final : public BindingContext {
     if (i == 1) return units::Dimension::length();
     return units::Dimension::none();
   }
+  std::optional<std::pair<double, double>> adjustment_range(std::size_t i) const override {
+    if (!ranges) return std::nullopt;
+    if (i == 0) return std::pair{-20 * deg, 20 * deg};
+    if (i == 1) return std::pair{-1.45, 1.45};
+    return std::pair{0.0, 1.0};
+  }
   MassProperties mass;
+  bool ranges = true;
 };
 
 std::string error_of(const std::string& yaml, bool bind = false) {
@@ -167,7 +174,7 @@ TEST(Pid, BadLoopsAreRefused) {
   has(head + "setpoint: 1 kn, " + limits + "}\n", "needs a non-zero kp, ki or kd");
   has(head + "setpoint: 1 kn, kp: 1, sign: 0, " + limits + "}\n", "sign must be 1 or -1");
   has(head + "setpoint: 1 kn, kp: 1, output_min: 1, output_max: 0}\n", "output_max must be above output_min");
-  has(head + "setpoint: 1 kn, kp: 1}\n", "output_min");  // required: the host does not tell the range
+  has(head + "setpoint: 1 kn, kp: 1, output_min: 2}\n", "outside the adjustment's range", true);  // above throttle's 1
   has(head + "setpoint: 1 kn, kd: 1, " + limits + "}\n", "give derivative_filter_time");
   has(head + "setpoint: 1 kn, ki: 1, anti_windup: back_calculation, " + limits + "}\n", "give tracking_time");
   has(head + "setpoint: 1 kn, schedule: tws, " + limits + "}\n", "a schedule needs its gains");
@@ -187,4 +194,30 @@ TEST(Pid, BadLoopsAreRefused) {
       "'throttle' has two loops");
   has("parameters:\n  loops:\n    - {adjustment: jib, measure: tws, setpoint: 1, kp: 1, " + limits + "}\n",
       "no adjustment jib", true);
+}
+
+TEST(Pid, LimitsDefaultToTheAdjustmentsRange) {
+  // No output limits given: the rudder's range in the boat file (+-20 deg) bounds the
+  // demand; a context that cannot tell the range asks for them at the loop's key.
+  const std::string yaml =
+      "parameters:\n  loops:\n"
+      "    - adjustment: rudder\n      measure: heading\n      setpoint: 0 deg\n"
+      "      kp: 1\n      sign: -1\n";
+  auto pid = make(yaml);
+  pid.bind(Binder{});
+  RigidBodyState state;
+  state.attitude[2] = 90 * deg;
+  EnvironmentSample env;
+  const std::vector<double> values{0.0, 0.0, 0.0};
+  std::vector<double> demand(1);
+  pid.control(ControlInput{0.0, 0.1, state, env, AdjustmentValues{values}}, demand);
+  EXPECT_NEAR(demand[0] / deg, 20.0, 1e-9);
+  state.attitude[2] = -90 * deg;
+  pid.control(ControlInput{0.1, 0.1, state, env, AdjustmentValues{values}}, demand);
+  EXPECT_NEAR(demand[0] / deg, -20.0, 1e-9);
+  auto blind = make(yaml);
+  Binder no_ranges;
+  no_ranges.ranges = false;
+  const ConfigError e = test::config_error([&] { blind.bind(no_ranges); });
+  EXPECT_NE(std::string(e.what()).find("give output_min and output_max"), std::string::npos) << e.what();
 }
