@@ -1,2 +1,2 @@
-pasim_add_plugin(scripted autopilot SOURCES scripted.cpp)
+pasim_add_plugin(scripted autopilot SOURCES scripted.cpp LIBRARIES pasim_physics)
 pasim_add_plugin_test(SOURCES scripted.cpp test/scripted_test.cpp)

@@ -3,6 +3,7 @@
 // held beyond the ends. The host still applies the adjustment's range and rate.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ class Scripted final : public Autopilot {
   struct Schedule {
     std::string adjustment, unit;
     units::Dimension dimension;
+    std::optional<units::Dimension> checked_dimension;  // none: SI in the adjustment's own unit
     std::vector<double> times, values;  // values in SI
     bool steps = false;
     SourceLocation unit_where, adjustment_where;

@@ -76,3 +76,34 @@ TEST(Scripted, BadTablesAreRefused) {
   EXPECT_NE(message("    - {adjustment: flat, unit: furlong, times: [0 s], values: [1]}\n").find("furlong"),
             std::string::npos);
 }
+
+TEST(Scripted, ReadsItsTablesFromACsvFile) {
+  // A time column and one column per adjustment, with units in the header.
+  test::TempDir dir;
+  dir.write("trims.csv", "# take-off trims\ntime_s,flat,crew_x_cm\n0,1,-60\n16,1,-60\n22,0.65,-35\n");
+  const auto yaml = dir.write("s.yaml", "parameters: {file: trims.csv}\n");
+  static const auto schema = plugins::Scripted::schema();
+  ConfigNode root = load_config_file(yaml);
+  plugins::Scripted script(schema.decode(root.find("parameters"), root.where()));
+  script.bind(Binder{});
+  EXPECT_EQ(script.owned_adjustments(), (std::vector<std::string>{"flat", "crew_x"}));
+  EXPECT_DOUBLE_EQ(script.value(0, 10.0), 1.0);
+  EXPECT_NEAR(script.value(0, 19.0), 0.825, 1e-12);
+  EXPECT_NEAR(script.value(1, 19.0), -0.475, 1e-12);  // the cm column, in metres
+  EXPECT_NEAR(script.value(1, 40.0), -0.35, 1e-12);   // held beyond the end
+}
+
+TEST(Scripted, ACsvColumnInTheWrongUnitIsRefusedAtItsColumn) {
+  test::TempDir dir;
+  dir.write("bad.csv", "time_s,crew_x_deg\n0,1\n1,2\n");
+  const auto yaml = dir.write("s.yaml", "parameters: {file: bad.csv}\n");
+  static const auto schema = plugins::Scripted::schema();
+  ConfigNode root = load_config_file(yaml);
+  plugins::Scripted script(schema.decode(root.find("parameters"), root.where()));
+  const ConfigError e = test::config_error([&] { script.bind(Binder{}); });
+  EXPECT_NE(e.where().file.find("bad.csv"), std::string::npos);
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 2);
+  const ConfigError none = test::config_error([] { make("parameters: {}\n"); });
+  EXPECT_NE(std::string(none.what()).find("give schedules, or a file"), std::string::npos) << none.what();
+}
