@@ -16,7 +16,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev libfmt-dev
-  libsundials-dev libnlopt-cxx-dev libcairo2-dev
+  libsundials-dev libnlopt-cxx-dev libcairo2-dev libpagmo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -37,6 +37,7 @@ target_link_libraries(pasim_host INTERFACE pasim_core yaml-cpp fmt::fmt)
 
 add_subdirectory(physics)
 add_subdirectory(vpp)
+add_subdirectory(tuning)
 add_subdirectory(apps)
 
 install(TARGETS pasim_core EXPORT pasimTargets

@@ -27,6 +27,7 @@ file(GLOB physics_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/phy
 get_property(plugin_test_libraries GLOBAL PROPERTY PASIM_PLUGIN_TEST_LIBRARIES)
 # Tests of the static VPP (core/vpp).
 file(GLOB vpp_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vpp/*_test.cpp)
+file(GLOB tuning_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuning/*_test.cpp)
 add_executable(pasim_tests
   unit/units_test.cpp
   unit/config_test.cpp
@@ -39,9 +40,10 @@ add_executable(pasim_tests
   integration/moth_test.cpp
   ${physics_test_sources}
   ${vpp_test_sources}
+  ${tuning_test_sources}
   ${plugin_test_sources})
 target_include_directories(pasim_tests PRIVATE support)
-target_link_libraries(pasim_tests PRIVATE pasim_host pasim_physics pasim_vpp GTest::gtest_main pasim_warnings)
+target_link_libraries(pasim_tests PRIVATE pasim_host pasim_physics pasim_vpp pasim_tuning GTest::gtest_main pasim_warnings)
 target_link_libraries(pasim_tests PRIVATE ${plugin_test_libraries})
 target_compile_definitions(pasim_tests PRIVATE
   PASIM_TEST_PLUGIN_DIR="${PASIM_PLUGIN_OUTPUT_DIR}"

@@ -16,6 +16,7 @@
 #include "pasim/vpp/polar.hpp"
 #include "pasim/vpp/seed.hpp"
 #include "linearise_command.hpp"
+#include "tune_pid_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace pasim;
@@ -284,6 +285,7 @@ int main(int argc, char** argv) {
   vpp->add_flag("-q,--quiet", vo.quiet, "No progress bar");
 
   const apps::LineariseCommand linearise(app, plugin_dirs);
+  const apps::TunePidCommand tune_pid(app, plugin_dirs);
   app.add_subcommand("version", "Print the PASim version and plugin API version");
 
   CLI11_PARSE(app, argc, argv);
@@ -293,6 +295,7 @@ int main(int argc, char** argv) {
     if (*vpp)
       return vpp_command(vo, plugin_dirs);
     if (linearise.selected()) return linearise.run();
+    if (tune_pid.selected()) return tune_pid.run();
     if (*check) return check_command(check_file, plugin_dirs);
     if (*plugins) return plugins_command(describe, kind_filter, markdown_dir, plugin_dirs);
     std::cout << "pasim " << PASIM_VERSION << " (plugin API " << PASIM_API_VERSION << ")\n";

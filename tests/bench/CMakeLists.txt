@@ -32,3 +32,11 @@ add_executable(pasim_environment_bench environment_waves_bench.cpp ${PROJECT_SOU
 target_link_libraries(pasim_environment_bench PRIVATE pasim_host benchmark::benchmark_main pasim_warnings)
 target_include_directories(pasim_environment_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 add_test(NAME bench.environment_smoke COMMAND pasim_environment_bench --benchmark_min_time=0.001)
+
+# Controller tuning (core/tuning): one cost evaluation and one small DE tuning.
+add_executable(pasim_tuning_bench tuning_bench.cpp)
+target_link_libraries(pasim_tuning_bench PRIVATE pasim_host pasim_tuning benchmark::benchmark_main pasim_warnings)
+target_compile_definitions(pasim_tuning_bench PRIVATE
+  PASIM_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/pasim/plugins"
+  PASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.tuning_smoke COMMAND pasim_tuning_bench --benchmark_min_time=0.001)
