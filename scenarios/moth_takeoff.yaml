@@ -1,32 +1,55 @@
-# The take-off run of thesis 3.7.3 (table B.3): the Moth sailing in displacement mode
-# at TWS 6.7 kn, TWA 90 deg, the wind rising to 10 kn over 6 s. Heel and yaw are held
-# (DOF selection) and the trims are fixed until the autopilots of issue 7 free them.
+# The take-off run of thesis 3.7.3 (table B.3), six DOFs free: the Moth starts from its
+# static equilibrium in displacement mode at TWS 6.7 kn, TWA 90 deg, the wind rises to
+# 10 kn over 6 s, and the autopilots hold heel and heading while it accelerates, lifts
+# its hull clear and flies on the wand. docs/moth_takeoff.md compares it with table B.3
+# and explains the controllers and their gains.
 name: moth_takeoff
-description: Moth take-off, TWS 6.7 -> 10 kn over 6 s at TWA 90 deg, heel and yaw held
+description: Moth take-off, TWS 6.7 -> 10 kn over 6 s at TWA 90 deg, 6 DOF from the static equilibrium
 boat: ../boats/moth/moth.yaml
 environment:
   # Wind from the east; the boat heads north: TWA 90 deg on starboard tack.
   - model: wind_schedule
     parameters: {times: [0 s, 6 s], tws: [6.7 kn, 10 kn], twd: [90 deg]}
 initial:
-  position: [0 m, 0 m, 0 m]
-  attitude: [0 deg, 0 deg, 0 deg]
-  velocity: [4.9 kn, 0 kn, 0 kn]
-  adjustments: {crew_x: -0.6 m, crew_y: 1.25 m, flap_trim: 2 deg, gearing: 0.5, rudder_rake: 1 deg, flat: 1}
-dofs: [surge, sway, heave, pitch]
+  # The sailor near the middle of the hiking wings (crew_x 0 m) at full power; the
+  # static VPP balances surge, sway, heave, pitch and yaw (by the rudder) and roll at
+  # zero heel by crew_y (then flat): 5.33 kn, crew_y 0.53 m, hull in the water.
+  adjustments: {crew_x: 0 m, flat: 1, flap_trim: 2 deg, gearing: 0.5, rudder_rake: 1 deg}
+  equilibrium: {tws: 6.7 kn, twa: 90 deg, rudder: rudder, roll_by: [crew_y, flat], heel: 0 deg,
+                speed: 2.5 m/s, sinkage: 0 m}
 controllers:
-  # Trims as the thesis's run (table B.3): full power until the boat flies, then the
-  # sail flattened to 0.65 and the crew moved forward, over 6 s.
+  # Yaw: the rudder solved every step for the yaw moment demand
+  # Mz = -1000 N m/rad (psi - 0) - 1000 N m s/rad r (thesis 3.7.3's Mzz balance, with a
+  # heading demand so that the free heading is held, not only left neutral).
+  - autopilot: trim_to_balance
+    parameters:
+      yaw: [{adjustment: rudder}]
+      heading_stiffness: 1000 N*m/rad
+      heading_damping: 1000 N*m*s/rad
+  # Roll: the sail's flat holds zero heel (PID, fast: the flat has no mass) and the
+  # sailor hikes out at a sailor's pace, an integral loop towards 1 deg of windward
+  # heel: while the flat holds the heel at 0 the crew moves out at 0.05 m/s, until it
+  # is at the end of the wing; heeled more than 1 deg to windward (underpowered), it
+  # comes back in. Why not trim_to_balance on crew_y then flat: docs/moth_takeoff.md.
+  - autopilot: pid
+    parameters:
+      loops:
+        - {adjustment: flat, measure: heel, setpoint: 0 deg, kp: 0.1 /deg, ki: 0.05 /deg/s, kd: 0.05 s/deg,
+           sign: -1, output_min: 0, output_max: 1}
+        - {adjustment: crew_y, measure: heel, setpoint: 1 deg, kp: 0 m/deg, ki: 0.05 m/deg/s,
+           output_min: 0 m, output_max: 1.45 m}
+  # The sailor moves aft from the middle to the back of the wings during the gust, which
+  # the thesis did "to help the transition" (3.7.3); without it this boat does not fly.
   - autopilot: scripted
     parameters:
       schedules:
-        - {adjustment: flat, times: [16 s, 22 s], values: [1, 0.65]}
-        - {adjustment: crew_x, unit: m, times: [16 s, 22 s], values: [-0.6, -0.35]}
+        - {adjustment: crew_x, unit: m, times: [0 s, 6 s], values: [0, -0.6]}
 time:
   duration: 35 s
   step: 0.005 s
   mode: batch
 stop:
+  max_heel: 45 deg
   max_pitch: 30 deg
 outputs:
   - sink: csv

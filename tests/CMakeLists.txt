@@ -38,6 +38,7 @@ add_executable(pasim_tests
   integration/simulation_test.cpp
   integration/dynamics_test.cpp
   integration/moth_test.cpp
+  integration/moth_thesis_runs_test.cpp
   ${physics_test_sources}
   ${vpp_test_sources}
   ${tuning_test_sources}

@@ -1,5 +1,6 @@
 // The International Moth of boats/moth (issue 5): static balance at rest, and the
-// default scenario taking off and flying on the wand.
+// default scenario (started from its static equilibrium, six DOFs free) taking off and
+// flying on the wand.
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -8,6 +9,7 @@
 
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
+#include "pasim/vpp/seed.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
@@ -67,6 +69,8 @@ TEST(Moth, TheDefaultScenarioTakesOffAndFliesOnTheWand) {
   test::TempDir dir;
   const auto scenario = load_scenario(source_dir / "scenarios/moth_takeoff.yaml");
   PluginHost host({PASIM_BUILD_PLUGIN_DIR});
+  const vpp::EquilibriumResult seed = vpp::seed_from_equilibrium(*scenario, host);  // as `pasim run` does
+  ASSERT_TRUE(seed.converged) << seed.solver.message;
   Simulation sim(*scenario, host);
   RunOptions options;
   options.output_directory = dir.path();
