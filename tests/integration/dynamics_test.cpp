@@ -11,6 +11,7 @@
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
 #include "pasim/frames.hpp"
+#include "record_columns.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
@@ -28,25 +29,7 @@ RunResult run_files(const test::TempDir& dir, const std::string& boat, const std
   return sim.run(options);
 }
 
-// A column of a recorded CSV by its header name.
-std::vector<double> column(const std::filesystem::path& file, const std::string& name) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream header(line);
-  int index = -1, i = 0;
-  for (std::string cell; std::getline(header, cell, ','); ++i)
-    if (cell == name) index = i;
-  EXPECT_GE(index, 0) << name << " not in " << file;
-  std::vector<double> values;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (int j = 0; j <= index; ++j) std::getline(row, cell, ',');
-    values.push_back(std::stod(cell));
-  }
-  return values;
-}
+using test::column;
 
 std::string read_all(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -5,6 +5,7 @@
 
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
+#include "record_columns.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
@@ -100,4 +101,41 @@ TEST(Simulation, BoatFilePluginPathsAreSearched) {
   const RunResult r = run_in(*load_scenario(file), dir.path());
   EXPECT_TRUE(r.summary.completed);
   EXPECT_NEAR(r.final_state.velocity_body.z(), 0.0, 1e-9);  // lift balances the weight
+}
+
+TEST(Simulation, OperatorCommandsReachTheWindAtTheirTime) {
+  // The Moth foiling at 12 kn (scenarios/moth_reach_seeded.yaml, 1 s): at 0.5 s the
+  // operator holds the wind at 16 kn. The sail's drive (its force along the hull)
+  // changes at that step and not before; a command no model knows is an event too.
+  auto scenario = load_scenario(source_dir / "scenarios/moth_reach_seeded.yaml");
+  scenario->duration = 1.0;
+  scenario->equilibrium.reset();  // start from the seed's neighbourhood: no VPP here
+  scenario->initial.position_ned = Vec3(0.0, 0.0, -0.87);
+  scenario->initial.attitude = Vec3(20.0 * units::deg, -0.94 * units::deg, 0.0);
+  scenario->initial.velocity_body = Vec3(9.0, 0.0, 0.0);
+  scenario->outputs[0].every = scenario->step;
+  PluginHost host({PASIM_BUILD_PLUGIN_DIR});
+  Simulation sim(*scenario, host);
+  sim.queue_command({0.5, "tws", {16.0 * units::knot}});
+  sim.queue_command({0.8, "reef_everything", {}});
+  test::TempDir dir;
+  RunOptions options;
+  options.output_directory = dir.path();
+  const RunResult r = sim.run(options);
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0], "t = 0.5 s: command 'tws' taken by constant_wind");
+  EXPECT_EQ(r.events[1], "t = 0.8 s: no environment model takes the command 'reef_everything'");
+  const auto file = dir.path() / "moth_reach_seeded.csv";
+  const auto t = test::column(file, "time_s");
+  const auto drive = test::column(file, "force/sail/fx_N");
+  ASSERT_EQ(t.size(), drive.size());
+  std::size_t before = 0, at = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 0.5 - 1e-9) before = i;
+    if (at == 0 && t[i] > 0.5 + 1e-9) at = i;
+  }
+  // Between two steps before the command the drive moves a little; across it, it jumps.
+  const double drift = std::abs(drive[before] - drive[before - 1]);
+  const double jump = drive[at] - drive[before];
+  EXPECT_GT(jump, 20.0 * drift + 5.0) << "drive " << drive[before] << " -> " << drive[at];
 }

@@ -2,6 +2,9 @@
 // models to the sample (a wind model sets the wind, a sea state the surface).
 #pragma once
 
+#include <span>
+#include <string_view>
+
 #include "pasim/api.hpp"
 #include "pasim/state.hpp"
 
@@ -15,6 +18,10 @@ class BOOST_SYMBOL_VISIBLE Environment : public Plugin {
   virtual void sample(const Vec3& point_ned, double time, EnvironmentSample& sample) const = 0;
   // Once per accepted step (gust schedules, operator overrides, random processes).
   virtual void advance(double /*time*/) {}
+  // An operator's command at run time (the console's "TWS 14 kn", "gust now"): a name
+  // and its values in SI. Called between steps on the simulation's thread, never
+  // during an evaluation; true when this model took it. Each model documents its own.
+  virtual bool command(std::string_view /*name*/, std::span<const double> /*values*/) { return false; }
 };
 
 }  // namespace pasim

@@ -288,6 +288,34 @@ BalanceProbe::Balance Simulation::probe_balance(double time, const RigidBodyStat
   return b;
 }
 
+void Simulation::queue_command(OperatorCommand command) {
+  const std::lock_guard lock(commands_mutex_);
+  commands_.push_back(std::move(command));
+}
+
+void Simulation::apply_commands(double time, std::vector<std::string>& events) {
+  std::vector<OperatorCommand> due;
+  {
+    const std::lock_guard lock(commands_mutex_);
+    if (commands_.empty()) return;
+    // Due when its time is reached, to within a millionth of the step (round-off).
+    const double tolerance = 1e-6 * scenario_.step;
+    auto later = std::stable_partition(commands_.begin(), commands_.end(),
+                                       [&](const OperatorCommand& c) { return c.time <= time + tolerance; });
+    due.assign(std::make_move_iterator(commands_.begin()), std::make_move_iterator(later));
+    commands_.erase(commands_.begin(), later);
+  }
+  for (const OperatorCommand& c : due) {
+    std::vector<std::string> takers;
+    for (std::size_t i = 0; i < environment_.size(); ++i)
+      if (environment_[i]->command(c.name, c.values)) takers.push_back(scenario_.environment[i].name);
+    std::string who;
+    for (const auto& t : takers) who += (who.empty() ? "" : ", ") + t;
+    events.push_back(takers.empty() ? fmt::format("t = {:g} s: no environment model takes the command '{}'", time, c.name)
+                                    : fmt::format("t = {:g} s: command '{}' taken by {}", time, c.name, who));
+  }
+}
+
 // The probe given to the controllers at one accepted state.
 class Simulation::Probe final : public BalanceProbe {
  public:
@@ -411,6 +439,7 @@ RunResult Simulation::run(const RunOptions& options) {
   for (; k < steps; ++k) {
     time = static_cast<double>(k) * dt;
     // Controllers see the accepted state.
+    apply_commands(time, result.events);
     const EnvironmentSample at_boat = field_->at(state.position_ned, time);
     const Probe probe(*this, time, state);
     for (auto& c : controllers_) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,8 +30,19 @@ struct RunOptions {
   std::function<void(double)> progress;
 };
 
+// An operator's command for the environment models (Environment::command), applied at
+// the first step boundary at or after `time`.
+struct OperatorCommand {
+  double time = 0.0;  // s
+  std::string name;
+  std::vector<double> values;  // SI
+};
+
 struct RunResult {
   RunSummary summary;
+  // What happened during the run besides its end (operator commands taken or not),
+  // "t = 5 s: ..." in order.
+  std::vector<std::string> events;
   double wall_seconds = 0.0;
   long long overruns = 0;        // real-time steps that finished after their deadline
   long long samples_recorded = 0;
@@ -56,6 +68,8 @@ class Simulation final : private OdeSystem {
   std::vector<std::string> evaluation_order() const;
   // The adjustments now (SI, in the boat file's order).
   const std::vector<double>& adjustments() const noexcept { return adjustments_; }
+  // Queues an operator command; safe from any thread, also while run() is going.
+  void queue_command(OperatorCommand command);
   // Sets every adjustment at once, without ramp (the static VPP's trims and rudder);
   // the mass model follows the parts that move with them.
   void set_adjustments(const std::vector<double>& values) {
@@ -107,6 +121,10 @@ class Simulation final : private OdeSystem {
   std::vector<Channel> channels_;
   std::vector<double> row_;
   std::vector<double> probe_adjustments_, probe_signals_;  // saved while a controller probes
+  std::mutex commands_mutex_;
+  std::vector<OperatorCommand> commands_;  // queued, not yet applied
+  // Applies the queued commands due at `time` to the environment models; one event each.
+  void apply_commands(double time, std::vector<std::string>& events);
 };
 
 }  // namespace pasim::host

@@ -15,11 +15,14 @@ ParameterSchema ConstantWind::schema() {
 
 ConstantWind::ConstantWind(const Parameters& p) {
   // Wind from direction twd moves the air toward twd + 180 deg.
-  const double tws = p.real("tws"), twd = p.real("twd");
-  wind_ned_ = Vec3(-tws * std::cos(twd), -tws * std::sin(twd), 0.0);
+  tws_ = p.real("tws");
+  twd_ = p.real("twd");
+  wind_ned_ = Vec3(-tws_ * std::cos(twd_), -tws_ * std::sin(twd_), 0.0);
 }
 
-void ConstantWind::sample(const Vec3&, double, EnvironmentSample& s) const { s.wind_ned = wind_ned_; }
+void ConstantWind::sample(const Vec3&, double, EnvironmentSample& s) const {
+  s.wind_ned = override_.active() ? override_.wind_ned(tws_, twd_) : wind_ned_;
+}
 
 }  // namespace pasim::plugins
 

@@ -170,6 +170,25 @@ void Gusts::sample(const Vec3& p, double time, EnvironmentSample& s) const {
   s.wind_ned.y() = new_speed * (un * sd + ue * cd);
 }
 
+bool Gusts::command(std::string_view name, std::span<const double> values) {
+  if (values.size() != 2 || !std::isfinite(values[0]) || !(values[1] >= 0.0) || !std::isfinite(values[1])) return false;
+  if (name == "gust" && values[1] > 0.0) {
+    Gust g;
+    g.speed = values[0];
+    g.duration = values[1];
+    trigger(g);
+    return true;
+  }
+  if (name == "shift") {
+    Shift s;
+    s.angle = values[0];
+    s.duration = values[1];
+    trigger(s);
+    return true;
+  }
+  return false;
+}
+
 void Gusts::trigger(const Gust& gust, double delay) {
   const std::lock_guard lock(pending_mutex_);
   pending_gusts_.emplace_back(gust, delay);

@@ -56,6 +56,9 @@ class Gusts final : public Environment {
   // event and never changes the wind inside an integrator step.
   void trigger(const Gust& gust, double delay = 0.0);
   void trigger(const Shift& shift, double delay = 0.0);
+  // Environment::command: "gust" [speed change m/s, duration s] and "shift" [angle rad,
+  // duration s], everywhere at once, starting at the next step.
+  bool command(std::string_view name, std::span<const double> values) override;
   std::size_t gust_count() const { return gusts_.size(); }
   std::size_t shift_count() const { return shifts_.size(); }
 

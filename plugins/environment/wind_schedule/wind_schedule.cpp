@@ -36,6 +36,10 @@ double WindSchedule::at(const std::vector<double>& v, double time) const { retur
 
 void WindSchedule::sample(const Vec3&, double time, EnvironmentSample& s) const {
   // Wind from direction twd moves the air toward twd + 180 deg (as constant_wind).
+  if (override_.active()) {
+    s.wind_ned = override_.wind_ned(tws(time), twd(time));
+    return;
+  }
   const double speed = tws(time);
   if (steady_direction_) {
     s.wind_ned = -speed * upwind_;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../gusts.hpp"
@@ -155,4 +156,18 @@ TEST(Gusts, BadEventsAreRefusedAtTheirKey) {
   EXPECT_NE(message("parameters: {shifts: [{time: 1 s, angle: 5 deg, shape: sine}]}\n").find("shape"),
             std::string::npos);
   EXPECT_NE(message("parameters: {gusts: [{duration: 1 s, speed: 1 m/s}]}\n").find("time"), std::string::npos);
+}
+
+TEST(Gusts, OperatorCommandsQueueGustsAndShifts) {
+  // Environment::command: "gust" [speed change, duration], "shift" [angle, duration].
+  auto g = make_gusts("parameters: {}\n");
+  const std::array<double, 2> gust{4.0, 2.0}, shift{30.0 * units::deg, 0.0}, bad{4.0, -1.0};
+  EXPECT_TRUE(g.command("gust", gust));
+  EXPECT_TRUE(g.command("shift", shift));
+  EXPECT_FALSE(g.command("gust", bad));
+  EXPECT_FALSE(g.command("lull", gust));
+  g.advance(5.0);
+  EXPECT_EQ(g.gust_count(), 1u);
+  EXPECT_EQ(g.shift_count(), 1u);
+  EXPECT_NEAR(speed_of(through(g, Vec3::Zero(), 6.0)), 9.0, 1e-12);  // the peak, halfway
 }

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <array>
 
 #include "../wind_schedule.hpp"
 #include "temp_files.hpp"
@@ -45,4 +46,23 @@ TEST(WindSchedule, BadTablesAreRefused) {
                             .what())
                 .find("one direction per time"),
             std::string::npos);
+}
+
+TEST(WindSchedule, AnOperatorOverrideHoldsUntilReleased) {
+  // tws and twd commands (pasim/wind_override.hpp) hold over the schedule; release
+  // returns to it; bad values are not taken.
+  auto wind = make("parameters: {times: [0 s, 10 s], tws: [5 m/s, 7 m/s], twd: [0 deg]}\n");
+  EnvironmentSample s;
+  const std::array<double, 1> fourteen{14.0 * units::knot}, east{90.0 * units::deg}, negative{-1.0};
+  EXPECT_TRUE(wind.command("tws", fourteen));
+  wind.sample(Vec3::Zero(), 5.0, s);
+  EXPECT_NEAR(s.wind_ned.norm(), 14.0 * units::knot, 1e-12);
+  EXPECT_NEAR(s.wind_ned.x(), -14.0 * units::knot, 1e-12);  // still from the north
+  EXPECT_TRUE(wind.command("twd", east));
+  wind.sample(Vec3::Zero(), 5.0, s);
+  EXPECT_NEAR(s.wind_ned.y(), -14.0 * units::knot, 1e-12);  // from the east, blowing west
+  EXPECT_FALSE(wind.command("tws", negative));
+  EXPECT_TRUE(wind.command("release", {}));
+  wind.sample(Vec3::Zero(), 5.0, s);
+  EXPECT_NEAR(s.wind_ned.x(), -6.0, 1e-12);
 }
