@@ -184,7 +184,10 @@ TEST(MothThesisRuns, TheHeelPidFollowsTheThesissTuningStep) {
   const auto& heel = r.record.at("heel_deg");
   const double target = thesis_heel_deg + 0.1;
   EXPECT_LT(*std::max_element(heel.begin(), heel.end()), target + 0.01);
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= 20.0) EXPECT_NEAR(heel[i], target, 0.02) << t[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= 20.0) {
+      EXPECT_NEAR(heel[i], target, 0.02) << t[i];
+    }
+  }
   EXPECT_GT(heel.back(), thesis_heel_deg + 0.08);  // it did move towards the new target
 }
