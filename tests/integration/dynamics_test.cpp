@@ -11,7 +11,7 @@
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
 #include "pasim/frames.hpp"
-#include "record_columns.hpp"
+#include "records.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;

@@ -10,6 +10,7 @@
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
 #include "pasim/vpp/seed.hpp"
+#include "records.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
@@ -17,23 +18,6 @@ using namespace pasim::host;
 
 namespace {
 const std::filesystem::path source_dir = PASIM_SOURCE_DIR;
-
-// The columns of a CSV record, by header name.
-std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t k = 0;
-    for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k) columns[names[k]].push_back(std::stod(cell));
-  }
-  return columns;
-}
 }  // namespace
 
 TEST(Moth, FloatsAtRestOnItsDesignWaterline) {
@@ -76,7 +60,7 @@ TEST(Moth, TheDefaultScenarioTakesOffAndFliesOnTheWand) {
   options.output_directory = dir.path();
   const RunResult r = sim.run(options);
   ASSERT_TRUE(r.summary.completed) << r.summary.stop_reason;
-  auto c = read_csv(dir.path() / "moth_takeoff.csv");
+  auto c = test::read_record(dir.path() / "moth_takeoff.csv");
   const auto& t = c["time_s"];
   const auto& hull = c["force/hull/fz_N"];
   ASSERT_GT(t.size(), 600u);

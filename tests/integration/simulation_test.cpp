@@ -5,7 +5,7 @@
 
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
-#include "record_columns.hpp"
+#include "records.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;

@@ -149,11 +149,14 @@ void TrimToBalance::control(const ControlInput& in, std::span<double> demands) {
       Eigen::MatrixXd jacobian(n, n);
       for (Eigen::Index j = 0; j < n; ++j) {
         Setting& s = active(axes[static_cast<std::size_t>(j)]);
+        // The difference step points into the range: at the top end a model that clamps
+        // the setting (the sail's flat at 1) would give no derivative upwards.
+        const double h = trial_[s.index] + s.step > s.maximum ? -s.step : s.step;
         std::vector<double> nudged = trial_;
-        nudged[s.index] += s.step;
+        nudged[s.index] += h;
         const Eigen::Vector2d rn = residual(nudged);
         for (Eigen::Index i = 0; i < n; ++i)
-          jacobian(i, j) = (rn[static_cast<Eigen::Index>(axes[static_cast<std::size_t>(i)])] - f[i]) / s.step;
+          jacobian(i, j) = (rn[static_cast<Eigen::Index>(axes[static_cast<std::size_t>(i)])] - f[i]) / h;
       }
       const Eigen::VectorXd delta = jacobian.fullPivLu().solve(-f);
       if (!delta.allFinite()) break;  // a setting with no authority: hold it

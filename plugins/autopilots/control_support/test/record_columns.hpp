@@ -1,6 +1,8 @@
-// The columns of a CSV record (sinks/csv), by header name: for the autopilots'
-// simulation tests, which check the closed loop on the recorded channels.
+// Step-response figures from recorded channels (tests/support/records.hpp reads them),
+// for the autopilots' simulation tests, which check the closed loop on the record.
 #pragma once
+
+#include "records.hpp"  // tests/support: read_record
 
 #include <filesystem>
 #include <fstream>
@@ -11,21 +13,6 @@
 
 namespace pasim::test {
 
-inline std::map<std::string, std::vector<double>> read_record(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t k = 0;
-    for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k) columns[names[k]].push_back(std::stod(cell));
-  }
-  return columns;
-}
 
 // Step-response figures of y towards `final_value` from `initial` after time `from`.
 struct StepFigures {

@@ -23,6 +23,7 @@
 #include "pasim/vpp/linearise.hpp"
 #include "pasim/vpp/lqr.hpp"
 #include "pasim/vpp/polar.hpp"
+#include "records.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
@@ -110,21 +111,6 @@ const Design& design() {
   return d;
 }
 
-std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t i = 0;
-    for (std::string c; std::getline(row, c, ',') && i < names.size(); ++i) columns[names[i]].push_back(std::stod(c));
-  }
-  return columns;
-}
 
 struct MothRun {
   host::RunResult result;
@@ -173,7 +159,7 @@ MothRun simulate(const std::string& name, bool controlled, double heel_deg, doub
   host::RunOptions options;
   options.output_directory = dir.path();
   MothRun r{sim.run(options), {}};
-  r.record = read_csv(dir.path() / (name + ".csv"));
+  r.record = test::read_record(dir.path() / (name + ".csv"));
   return r;
 }
 }  // namespace

@@ -9,28 +9,13 @@
 
 #include "host/scenario.hpp"
 #include "host/simulation.hpp"
+#include "records.hpp"
 #include "temp_files.hpp"
 
 using namespace pasim;
 using namespace pasim::host;
 
 namespace {
-std::map<std::string, std::vector<double>> read_columns(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t k = 0;
-    for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
-      columns[names[k]].push_back(std::stod(cell));
-  }
-  return columns;
-}
 }  // namespace
 
 TEST(GustAtSail, TheLiftRisesWhenTheGustFrontReachesTheBoat) {
@@ -63,7 +48,7 @@ TEST(GustAtSail, TheLiftRisesWhenTheGustFrontReachesTheBoat) {
   options.output_directory = dir.path();
   const RunResult r = sim.run(options);
   ASSERT_TRUE(r.summary.completed) << r.summary.stop_reason;
-  auto c = read_columns(dir.path() / "gust.csv");
+  auto c = test::read_record(dir.path() / "gust.csv");
   const auto& t = c["time_s"];
   const auto& lift = c["out/sail/lift_N"];
   ASSERT_EQ(lift.size(), t.size());

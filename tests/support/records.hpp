@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -10,6 +11,23 @@
 #include <gtest/gtest.h>
 
 namespace pasim::test {
+
+// All the columns of a CSV record, by header name.
+inline std::map<std::string, std::vector<double>> read_record(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::size_t k = 0;
+    for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k) columns[names[k]].push_back(std::stod(cell));
+  }
+  return columns;
+}
 
 // A column of a recorded CSV by its header name (a failed expectation when absent).
 inline std::vector<double> column(const std::filesystem::path& file, const std::string& name) {
