@@ -17,27 +17,9 @@
 namespace pasim::vpp {
 
 int state_index(std::string_view name) {
-  for (std::size_t i = 0; i < state_names.size(); ++i)
-    if (state_names[i] == name) return static_cast<int>(i);
+  if (const auto index = find_state(name)) return *index;
   throw ConfigError(SourceLocation{}, fmt::format("unknown state '{}': one of {}", name, fmt::join(state_names, ", ")));
 }
-
-const char* state_unit(int index) {
-  static const char* const units_of[] = {"m", "rad", "m/s", "rad/s"};
-  return units_of[index / 3];
-}
-
-units::Dimension state_dimension(int index) {
-  using D = units::Dimension;
-  switch (index / 3) {
-    case 0: return D::length();
-    case 1: return D::angle();
-    case 2: return D::length() / D::time();
-    default: return D::angle() / D::time();
-  }
-}
-
-bool is_angle_state(int index) { return index >= 3 && index < 6; }
 
 double typical_size(int index) {
   static constexpr double sizes[] = {0.1, 0.05, 1.0, 0.1};  // m, rad, m/s, rad/s

@@ -9,18 +9,6 @@
 namespace pasim::plugins {
 
 namespace {
-// The SI dimension of each packed state (m, rad, m/s, rad/s).
-units::Dimension state_dimension(int index) {
-  using D = units::Dimension;
-  switch (index / 3) {
-    case 0: return D::length();
-    case 1: return D::angle();
-    case 2: return D::length() / D::time();
-    default: return D::angle() / D::time();
-  }
-}
-
-bool is_angle(int index) { return index >= 3 && index < 6; }
 
 // a - b on the circle, in (-pi, pi].
 double angle_difference(double a, double b) {
@@ -107,10 +95,9 @@ void LqrAutopilot::read_inline(const Parameters& p) {
   std::set<int> seen;
   for (const Parameters& e : p.records("states")) {
     const std::string n = e.text("name");
-    const auto it = std::find_if(state_names.begin(), state_names.end(), [&](const char* s) { return n == s; });
-    if (it == state_names.end())
-      e.fail("name", "unknown state '" + n + "': one of north, east, down, heel, pitch, heading, u, v, w, p, q, r");
-    const int index = static_cast<int>(it - state_names.begin());
+    const auto found = find_state(n);
+    if (!found) e.fail("name", "unknown state '" + n + "': one of north, east, down, heel, pitch, heading, u, v, w, p, q, r");
+    const int index = *found;
     if (!seen.insert(index).second) e.fail("name", "state '" + n + "' listed twice");
     states_.push_back(index);
     try {
@@ -167,10 +154,9 @@ void LqrAutopilot::read_gain_file(const std::filesystem::path& file) {
     MapReader sr(item, "state");
     const ConfigNode& name = sr.required("name");
     const std::string n = name.as_string();
-    const auto it = std::find_if(state_names.begin(), state_names.end(), [&](const char* s) { return n == s; });
-    if (it == state_names.end())
-      name.fail("unknown state '" + n + "': one of north, east, down, heel, pitch, heading, u, v, w, p, q, r");
-    const int index = static_cast<int>(it - state_names.begin());
+    const auto found = find_state(n);
+    if (!found) name.fail("unknown state '" + n + "': one of north, east, down, heel, pitch, heading, u, v, w, p, q, r");
+    const int index = *found;
     if (!seen.insert(index).second) name.fail("state '" + n + "' listed twice");
     states_.push_back(index);
     x0.push_back(sr.required("x0").as_quantity(state_dimension(index)));
@@ -280,7 +266,7 @@ std::vector<double> LqrAutopilot::law(const RigidBodyState& s, std::span<const d
   for (std::size_t i = 0; i < states_.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(i);
     const double x = packed(s, states_[i]);
-    dx[j] = is_angle(states_[i]) ? angle_difference(x, x0_[j]) : x - x0_[j];
+    dx[j] = is_angle_state(states_[i]) ? angle_difference(x, x0_[j]) : x - x0_[j];
   }
   if (input_rates_) {
     for (std::size_t i = 0; i < inputs_.size(); ++i)

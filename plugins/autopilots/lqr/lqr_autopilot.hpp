@@ -24,14 +24,13 @@
 #include <Eigen/Core>
 
 #include "pasim/plugin.hpp"
+#include "pasim/state_coordinates.hpp"
 
 namespace pasim::plugins {
 
 class LqrAutopilot final : public Autopilot {
  public:
-  // The packed rigid-body state's coordinates (host::pack order), as gain files name them.
-  static constexpr std::array<const char*, 12> state_names = {"north", "east", "down", "heel", "pitch", "heading",
-                                                              "u",     "v",    "w",    "p",    "q",     "r"};
+  // The packed state's coordinates, as gain files name them: pasim/state_coordinates.hpp.
   struct Input {
     std::string name;
     double u0 = 0.0, minimum = 0.0, maximum = 0.0;  // SI

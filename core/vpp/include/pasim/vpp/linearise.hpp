@@ -31,6 +31,7 @@
 #include <Eigen/Dense>
 
 #include "pasim/state.hpp"
+#include "pasim/state_coordinates.hpp"
 #include "pasim/units.hpp"
 #include "pasim/vpp/equilibrium.hpp"
 
@@ -43,18 +44,15 @@ struct BoatSpec;
 
 namespace pasim::vpp {
 
-// The packed state's coordinates (host::pack): names used on the command line, in
-// gain files and in the plugin.
-inline constexpr std::array<std::string_view, 12> state_names = {
-    "north", "east", "down", "heel", "pitch", "heading", "u", "v", "w", "p", "q", "r"};
+// The packed state's coordinates by name (pasim/state_coordinates.hpp: state_names,
+// state_unit, state_dimension, is_angle_state, shared with the lqr autopilot).
+using pasim::state_names;
+using pasim::state_unit;
+using pasim::state_dimension;
+using pasim::is_angle_state;
 // Index in the packed state of a name in state_names; throws ConfigError naming the
 // allowed names otherwise.
 int state_index(std::string_view name);
-// SI unit and dimension of each packed state (m, rad, m/s, rad/s).
-const char* state_unit(int index);
-units::Dimension state_dimension(int index);
-// Angles (heel, pitch, heading): differences are wrapped to (-pi, pi].
-bool is_angle_state(int index);
 
 // The point to linearise about: the state and every adjustment of the boat (SI, in
 // the boat file's order).
