@@ -36,19 +36,7 @@ PolarSpec moth_spec() {
   return spec;
 }
 
-EquilibriumSpec reach() {
-  const PolarSpec p = moth_spec();
-  EquilibriumSpec e;
-  e.tws = 12.0 * units::knot;
-  e.twa = 90.0 * units::deg;
-  e.balances = p.balances;
-  e.rudder = p.rudder;
-  e.roll_adjustment = p.roll_adjustment;
-  e.depower_adjustment = p.depower_adjustment;
-  e.heel = p.heel;
-  e.trims = p.trims;
-  return e;
-}
+EquilibriumSpec reach() { return point_spec(moth_spec(), 12.0 * units::knot, 90.0 * units::deg); }
 
 // One foiling equilibrium at TWS 12 kn, TWA 90 deg (six balances): from its own
 // solution nudged (a warm start, as along a polar) and from the branch's cold start.

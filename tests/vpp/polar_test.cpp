@@ -158,16 +158,9 @@ TEST(TrimOptimiser, ChoosesTheWindwardHeelWithinItsLimit) {
   // or near the limit and is faster than the 10 deg start.
   host::PluginHost plugins({PASIM_BUILD_PLUGIN_DIR});
   const PolarSpec p = moth_polar({16}, {90});
-  EquilibriumSpec spec;
-  spec.tws = 16.0 * units::knot;
-  spec.twa = 90.0 * units::deg;
-  spec.balances = p.balances;
-  spec.rudder = p.rudder;
-  spec.roll_adjustment = p.roll_adjustment;
-  spec.depower_adjustment = p.depower_adjustment;
+  EquilibriumSpec spec = point_spec(p, 16.0 * units::knot, 90.0 * units::deg);
   spec.heel = 10.0 * units::deg;
   spec.max_heel = 25.0 * units::deg;
-  spec.trims = p.trims;
   Equilibrium moth(p.boat, plugins, spec);
   const auto range = moth.trim_range(held_heel_trim);
   EXPECT_DOUBLE_EQ(range.second, 25.0 * units::deg);

@@ -29,19 +29,6 @@ EquilibriumGuess start(bool foiling, double tws, double height) {
   return g;
 }
 
-EquilibriumSpec point_spec(const PolarSpec& spec, double tws, double twa) {
-  EquilibriumSpec e;
-  e.tws = tws;
-  e.twa = twa;
-  e.balances = spec.balances;
-  e.rudder = spec.rudder;
-  e.roll_adjustment = spec.roll_adjustment;
-  e.depower_adjustment = spec.depower_adjustment;
-  e.heel = spec.heel;
-  e.max_heel = spec.max_heel;
-  e.trims = spec.trims;
-  return e;
-}
 
 int rank(const PolarPoint& p) { return (p.result.converged ? 2 : 0) + (p.result.within_ranges ? 1 : 0); }
 
@@ -91,6 +78,20 @@ std::optional<EquilibriumGuess> continue_in_tws(const PolarSpec& spec, host::Plu
   return guess;
 }
 }  // namespace
+
+EquilibriumSpec point_spec(const PolarSpec& spec, double tws, double twa) {
+  EquilibriumSpec e;
+  e.tws = tws;
+  e.twa = twa;
+  e.balances = spec.balances;
+  e.rudder = spec.rudder;
+  e.roll_adjustment = spec.roll_adjustment;
+  e.depower_adjustment = spec.depower_adjustment;
+  e.heel = spec.heel;
+  e.max_heel = spec.max_heel;
+  e.trims = spec.trims;
+  return e;
+}
 
 std::vector<PolarPoint> compute_polar(const PolarSpec& spec, host::PluginHost& host,
                                       const std::function<void(double)>& progress) {

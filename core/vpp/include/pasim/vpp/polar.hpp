@@ -37,6 +37,10 @@ struct PolarPoint {
   double vmg() const { return result.solution.speed * std::cos(twa); }
 };
 
+// The equilibrium of one polar point: the polar's balances, roll adjustments, heel and
+// trims at that TWS and TWA.
+EquilibriumSpec point_spec(const PolarSpec& spec, double tws, double twa);
+
 // Progress callback: fraction done (0..1).
 std::vector<PolarPoint> compute_polar(const PolarSpec& spec, host::PluginHost& host,
                                       const std::function<void(double)>& progress = {});
